@@ -1,0 +1,17 @@
+# One library per layer (STYLE.md point 7); the CLI on top.
+foglab_add_layer(core SOURCES core/error.cpp core/quantity.cpp DEPS Boost::headers)
+foglab_add_layer(config SOURCES config/load_config.cpp config/crosstalk_table_csv.cpp config/derived.cpp
+                 DEPS foglab::core tomlplusplus::tomlplusplus)
+foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp DEPS foglab::config)
+foglab_add_layer(stimulus DEPS foglab::core)
+foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp
+                 DEPS foglab::plant foglab::stimulus)
+foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp DEPS foglab::core fmt::fmt)
+foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp
+                 DEPS foglab::loop foglab::io CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(foglab cli/main.cpp)
+target_link_libraries(foglab PRIVATE foglab::cli_lib)
+target_compile_definitions(foglab PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
+foglab_target_options(foglab)
+set_target_properties(foglab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

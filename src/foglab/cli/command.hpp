@@ -1,0 +1,20 @@
+// The shape every `foglab` command takes: a register_X() that adds its CLI11 subcommand with its options and
+// returns the action to run when it was chosen. main() parses, runs the chosen action and maps errors to the exit
+// codes of SPEC.md (0 ok, 2 bad input, 1 internal error).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace foglab::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command register_info(CLI::App& root);
+Command register_simulate(CLI::App& root);
+
+}  // namespace foglab::cli

@@ -1,0 +1,77 @@
+#include "foglab/cli/common.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <type_traits>
+
+#include "foglab/config/load_config.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/core/quantity.hpp"
+
+namespace foglab::cli {
+namespace {
+
+void check_finite(const nlohmann::ordered_json& j, const std::string& where) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    throw InternalError("non-finite number in JSON output at " + where);
+  }
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) check_finite(v, where + "." + k);
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) check_finite(j[i], where + "[" + std::to_string(i) + "]");
+  }
+}
+
+struct JsonWriter {
+  nlohmann::ordered_json* out;
+  template <class T>
+  void operator()(std::string_view key, T& value, const FieldInfo&) {
+    if constexpr (std::is_enum_v<T>) (*out)[std::string(key)] = std::string(enum_to_name(value));
+    else (*out)[std::string(key)] = value;
+  }
+};
+
+}  // namespace
+
+void add_gyro_options(CLI::App& app, CommonOptions& o) {
+  app.add_option("gyro", o.gyro_path, "gyro configuration (TOML)")->required()->type_name("GYRO.toml");
+  app.add_option("--seed", o.seed, "override [noise] seed")->type_name("N");
+  add_output_options(app, o);
+}
+
+void add_output_options(CLI::App& app, CommonOptions& o) {
+  app.add_flag("--json", o.json, "print exactly one JSON object on stdout");
+  app.add_flag("--quiet", o.quiet, "no progress on stderr");
+}
+
+GyroConfig load_gyro(const CommonOptions& o) {
+  GyroConfig config = load_gyro_config(o.gyro_path);
+  if (o.seed) {
+    if (*o.seed < 0) throw InputError("--seed: must be >= 0");
+    config.noise.seed = *o.seed;
+  }
+  return config;
+}
+
+double parse_rate_arg(const std::string& text, const std::string& option, const DerivedQuantities& derived) {
+  return parse_rate(text, option).to_rad_per_s(derived.lsb_rate_rad_per_s);
+}
+
+void print_json(const nlohmann::ordered_json& object) {
+  check_finite(object, "$");
+  std::cout << object.dump(2) << '\n';
+}
+
+nlohmann::ordered_json config_to_json(GyroConfig config) {
+  nlohmann::ordered_json j;
+  j["name"] = config.name;
+  config.for_each_section([&](auto& section) {
+    nlohmann::ordered_json s = nlohmann::ordered_json::object();
+    JsonWriter w{&s};
+    section.visit(w);
+    j[std::string(std::remove_reference_t<decltype(section)>::kSection)] = s;
+  });
+  return j;
+}
+
+}  // namespace foglab::cli

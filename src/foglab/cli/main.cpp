@@ -1,0 +1,46 @@
+// foglab: the command-line front end. Exit status (SPEC.md): 0 success, 2 bad usage or bad input (one line on
+// stderr naming the file, line, key or argument), 1 internal error. With --json stdout holds only the JSON object.
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "foglab/cli/command.hpp"
+#include "foglab/core/error.hpp"
+
+#ifndef FOGLAB_VERSION
+#define FOGLAB_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"foglab: a laboratory for digital closed-loop fiber-optic gyroscopes"};
+  app.set_version_flag("--version", FOGLAB_VERSION);
+  app.require_subcommand(1);
+  std::vector<foglab::cli::Command> commands{
+      foglab::cli::register_info(app),
+      foglab::cli::register_simulate(app),
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "foglab: error: " << e.what() << '\n';
+    return 2;
+  }
+  try {
+    for (const auto& c : commands) {
+      if (c.app->parsed()) return c.run();
+    }
+    return 2;
+  } catch (const foglab::InputError& e) {
+    std::cerr << "foglab: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "foglab: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,127 @@
+// `foglab simulate GYRO.toml --rate R --duration T [--engine phase|sample] [--out FILE]`: a constant-rate run.
+// --rate is the applied rotation about the sensitive axis, added to the earth-rate component of [site]/[mount].
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "foglab/cli/command.hpp"
+#include "foglab/cli/common.hpp"
+#include "foglab/config/derived.hpp"
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/core/quantity.hpp"
+#include "foglab/io/trace_writer.hpp"
+#include "foglab/loop/lock_detector.hpp"
+#include "foglab/loop/lock_theory.hpp"
+#include "foglab/loop/phase_engine.hpp"
+
+namespace foglab::cli {
+namespace {
+
+struct SimulateOptions {
+  CommonOptions common;
+  std::string rate = "0";
+  std::string duration = "10";
+  std::string engine = "phase";
+  std::string out;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  if (o.engine == "sample") {
+    throw InputError("--engine sample: the sample engine is not built yet; use --engine phase");
+  }
+  const GyroConfig config = load_gyro(o.common);
+  const DerivedQuantities d = derive(config);
+  const double applied = parse_rate_arg(o.rate, "--rate", d);
+  const double duration = parse_duration_s(o.duration, "--duration");
+  if (!(duration > 0.0) || duration > 1e7) throw InputError("--duration: must lie in (0, 1e7] s");
+  const double input = applied + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+  if (std::abs(input) * d.sagnac_scale_s >= kPi) {
+    throw InputError(fmt::format("--rate: {} is outside the gyro's unambiguous range +-{:.6g} deg/s", o.rate,
+                                 d.max_rate_deg_per_s));
+  }
+  const auto steps = static_cast<std::int64_t>(std::llround(duration / d.tau_s));
+  if (steps < 1) throw InputError("--duration: shorter than one transit time");
+
+  std::unique_ptr<TraceWriter> trace;
+  if (!o.out.empty()) {
+    trace = make_trace_writer(o.out, {{"time_s"}, {"rate_deg_per_h"}, {"applied_deg_per_h"}, {"ramp_phase_rad"},
+                                      {"resets", true}});
+  }
+
+  PhaseEngine engine(config, std::make_shared<ConstantRate>(applied));
+  LockDetector lock;
+  const std::int64_t outputs = steps / engine.steps_per_output();
+  const std::int64_t half = steps / 2;
+  bool lock_started = false;
+  for (std::int64_t i = 0; i < outputs; ++i) {
+    if (!lock_started && engine.steps() + engine.steps_per_output() > half) {
+      engine.advance(half - engine.steps());
+      lock.start(engine.unwrapped_ramp_rad(), engine.total_resets());
+      lock_started = true;
+    }
+    const OutputSample s = engine.next_output();
+    if (trace) {
+      const double row[] = {s.time_s, rad_per_s_to_deg_per_h(s.rate_rad_per_s),
+                            rad_per_s_to_deg_per_h(s.input_rad_per_s), s.ramp_phase_rad,
+                            static_cast<double>(s.resets)};
+      trace->write_row(row);
+    }
+  }
+  if (!lock_started) {
+    engine.advance(half - engine.steps());
+    lock.start(engine.unwrapped_ramp_rad(), engine.total_resets());
+  }
+  engine.advance(steps - engine.steps());
+  if (trace) trace->close();
+
+  const double mean_rate = -engine.unwrapped_ramp_rad() / (static_cast<double>(steps) * d.sagnac_scale_s);
+  const bool locked = lock.locked(engine.unwrapped_ramp_rad(), engine.total_resets());
+  const double theory = measured_phase_rad(config, input * d.sagnac_scale_s) / d.sagnac_scale_s;
+
+  nlohmann::ordered_json j;
+  j["engine"] = o.engine;
+  j["mean_rate_deg_per_h"] = rad_per_s_to_deg_per_h(mean_rate);
+  j["input_rate_deg_per_h"] = rad_per_s_to_deg_per_h(input);
+  j["applied_rate_deg_per_h"] = rad_per_s_to_deg_per_h(applied);
+  j["theory_rate_deg_per_h"] = rad_per_s_to_deg_per_h(theory);
+  j["duration_s"] = static_cast<double>(steps) * d.tau_s;
+  j["steps"] = steps;
+  j["resets"] = engine.total_resets();
+  j["locked"] = locked;
+  j["seed"] = config.noise.seed;
+  if (!o.out.empty()) j["out"] = o.out;
+  if (o.common.json) {
+    print_json(j);
+  } else {
+    std::cout << fmt::format(
+        "foglab simulate: {} on the {} engine, {:.6g} s ({} transit times)\n"
+        "  input rate (applied + earth)   {:>14.6g} deg/h\n"
+        "  mean output rate               {:>14.6g} deg/h\n"
+        "  closed-form steady state       {:>14.6g} deg/h\n"
+        "  ramp resets                    {:>14}\n"
+        "  locked (last half of the run)  {:>14}\n",
+        config.name, o.engine, j["duration_s"].get<double>(), steps, j["input_rate_deg_per_h"].get<double>(),
+        j["mean_rate_deg_per_h"].get<double>(), j["theory_rate_deg_per_h"].get<double>(), engine.total_resets(),
+        locked ? "yes" : "no");
+    if (!o.out.empty()) std::cout << "  trace written to " << o.out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command register_simulate(CLI::App& root) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* app = root.add_subcommand("simulate", "constant-rate closed-loop run");
+  add_gyro_options(*app, o->common);
+  app->add_option("--rate", o->rate, "applied rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->type_name("R");
+  app->add_option("--duration", o->duration, "run length (s unless suffixed: ms, min, h)")->type_name("T");
+  app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
+  app->add_option("--out", o->out, "write the output trace (.csv or .npy)")->type_name("FILE");
+  return {app, [o] { return run_simulate(*o); }};
+}
+
+}  // namespace foglab::cli

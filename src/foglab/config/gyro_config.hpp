@@ -1,0 +1,203 @@
+// The gyro configuration (SPEC.md "Gyro configuration"): one plain struct per TOML section, each with a visitor
+// over its fields. Defaults are the paper's gyro (Chen et al. 2020) where the paper gives a value.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "foglab/config/field.hpp"
+
+namespace foglab {
+
+enum class RampReset { kWrap, kCentered, kBipolar };
+enum class CrosstalkModel { kNone, kLinear, kSine, kTable, kCircuit };
+enum class CrosstalkSource { kFeedback, kDrive };
+enum class DacWrap { kRamp, kTotal };
+enum class Modulation { kSquare, kFourState, kRandomWalk };
+
+inline constexpr std::array kRampResetNames{std::pair{std::string_view("wrap"), RampReset::kWrap},
+                                            std::pair{std::string_view("centered"), RampReset::kCentered},
+                                            std::pair{std::string_view("bipolar"), RampReset::kBipolar}};
+inline constexpr std::array kCrosstalkModelNames{
+    std::pair{std::string_view("none"), CrosstalkModel::kNone},
+    std::pair{std::string_view("linear"), CrosstalkModel::kLinear},
+    std::pair{std::string_view("sine"), CrosstalkModel::kSine},
+    std::pair{std::string_view("table"), CrosstalkModel::kTable},
+    std::pair{std::string_view("circuit"), CrosstalkModel::kCircuit}};
+inline constexpr std::array kCrosstalkSourceNames{std::pair{std::string_view("feedback"), CrosstalkSource::kFeedback},
+                                                  std::pair{std::string_view("drive"), CrosstalkSource::kDrive}};
+inline constexpr std::array kDacWrapNames{std::pair{std::string_view("ramp"), DacWrap::kRamp},
+                                          std::pair{std::string_view("total"), DacWrap::kTotal}};
+inline constexpr std::array kModulationNames{std::pair{std::string_view("square"), Modulation::kSquare},
+                                             std::pair{std::string_view("four-state"), Modulation::kFourState},
+                                             std::pair{std::string_view("random-walk"), Modulation::kRandomWalk}};
+
+constexpr EnumNames<RampReset> enum_names(RampReset) { return kRampResetNames; }
+constexpr EnumNames<CrosstalkModel> enum_names(CrosstalkModel) { return kCrosstalkModelNames; }
+constexpr EnumNames<CrosstalkSource> enum_names(CrosstalkSource) { return kCrosstalkSourceNames; }
+constexpr EnumNames<DacWrap> enum_names(DacWrap) { return kDacWrapNames; }
+constexpr EnumNames<Modulation> enum_names(Modulation) { return kModulationNames; }
+
+struct OpticsParams {
+  static constexpr std::string_view kSection = "optics";
+  double coil_length_m = 2200.0;
+  double coil_diameter_m = 0.120;
+  double wavelength_nm = 1550.0;
+  double group_index = 1.468;
+
+  template <class V>
+  void visit(V& v) {
+    v("coil_length_m", coil_length_m, {.doc = "coil length L", .unit = "m", .min = 1.0, .max = 1e5, .required = true});
+    v("coil_diameter_m", coil_diameter_m,
+      {.doc = "coil diameter D", .unit = "m", .min = 1e-3, .max = 10.0, .required = true});
+    v("wavelength_nm", wavelength_nm,
+      {.doc = "mean wavelength lambda", .unit = "nm", .min = 400.0, .max = 2500.0, .required = true});
+    v("group_index", group_index, {.doc = "group index n_g", .min = 1.0, .max = 3.0});
+  }
+};
+
+struct LoopParams {
+  static constexpr std::string_view kSection = "loop";
+  int ramp_bits = 15;
+  RampReset ramp_reset = RampReset::kBipolar;
+  double gain = 0.25;
+  double output_rate_hz = 100.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("ramp_bits", ramp_bits, {.doc = "N: 2^N DAC codes = 2 pi", .unit = "bit", .min = 4, .max = 20});
+    v("ramp_reset", ramp_reset, {.doc = "reset architecture: wrap [0,2pi) | centered [-pi,pi) | bipolar (-2pi,2pi)"});
+    v("gain", gain, {.doc = "per-tau integrator gain K", .min = 0.0, .max = 1.0, .min_open = true});
+    v("output_rate_hz", output_rate_hz, {.doc = "rate of reported output samples", .unit = "Hz", .min = 1e-3,
+                                          .max = 1e6});
+  }
+};
+
+struct CrosstalkParams {
+  static constexpr std::string_view kSection = "crosstalk";
+  CrosstalkModel model = CrosstalkModel::kNone;
+  double k = 0.0;
+  double amplitude_rad = 0.0;
+  double phase_rad = 0.0;
+  std::string table;
+  CrosstalkSource source = CrosstalkSource::kFeedback;
+  double beta_per_v = 0.0;
+  double gamma = 0.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("model", model, {.doc = "none | linear | sine | table | circuit"});
+    v("k", k, {.doc = "linear: e = k R", .unit = "rad/rad", .min = 0.0, .max = 0.05});
+    v("amplitude_rad", amplitude_rad, {.doc = "sine: e = A sin(R + theta)", .unit = "rad", .min = 0.0, .max = 0.5});
+    v("phase_rad", phase_rad, {.doc = "sine: theta", .unit = "rad", .min = -100.0, .max = 100.0});
+    v("table", table, {.doc = "table: CSV ramp_phase_rad,error_rad over one ramp period", .is_path = true});
+    v("source", source, {.doc = "feedback (feedback DAC, before the adder) | drive (summed drive, after it)"});
+    v("beta_per_v", beta_per_v, {.doc = "circuit: u_ADC += beta V^2", .unit = "1/V", .min = -10.0, .max = 10.0});
+    v("gamma", gamma, {.doc = "circuit: u_ADC += gamma V", .min = -10.0, .max = 10.0});
+  }
+};
+
+struct NoiseParams {
+  static constexpr std::string_view kSection = "noise";
+  double arw_deg_per_sqrt_h = 0.0;
+  std::int64_t seed = 1;
+
+  template <class V>
+  void visit(V& v) {
+    v("arw_deg_per_sqrt_h", arw_deg_per_sqrt_h,
+      {.doc = "white angle random walk", .unit = "deg/sqrt(h)", .min = 0.0, .max = 100.0});
+    v("seed", seed, {.doc = "seed of every random stream", .min = 0.0, .max = 9.2e18});
+  }
+};
+
+struct SiteParams {
+  static constexpr std::string_view kSection = "site";
+  double latitude_deg = 39.98;
+
+  template <class V>
+  void visit(V& v) {
+    v("latitude_deg", latitude_deg, {.doc = "latitude, for earth rate", .unit = "deg", .min = -90.0, .max = 90.0});
+  }
+};
+
+struct MountParams {
+  static constexpr std::string_view kSection = "mount";
+  double axis_azimuth_deg = 90.0;
+  double axis_elevation_deg = 0.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("axis_azimuth_deg", axis_azimuth_deg,
+      {.doc = "sensitive axis azimuth, from north toward east", .unit = "deg", .min = -360.0, .max = 360.0});
+    v("axis_elevation_deg", axis_elevation_deg,
+      {.doc = "sensitive axis elevation above the horizon", .unit = "deg", .min = -90.0, .max = 90.0});
+  }
+};
+
+struct SampleParams {
+  static constexpr std::string_view kSection = "sample";
+  int samples_per_tau = 16;
+  int skip_samples = 3;
+  int adc_bits = 14;
+  double adc_full_scale_v = 2.0;
+  double bias_level_v = 1.0;
+  double v_pi_v = 3.5;
+  double dac_gain_error = 0.0;
+  DacWrap dac_wrap = DacWrap::kRamp;
+  Modulation modulation = Modulation::kSquare;
+  bool gain_loop = true;
+
+  template <class V>
+  void visit(V& v) {
+    v("samples_per_tau", samples_per_tau, {.doc = "ADC samples per transit time", .min = 2, .max = 1024});
+    v("skip_samples", skip_samples, {.doc = "samples dropped after each modulation edge", .min = 0, .max = 1023});
+    v("adc_bits", adc_bits, {.doc = "ADC resolution", .unit = "bit", .min = 4, .max = 24});
+    v("adc_full_scale_v", adc_full_scale_v, {.doc = "ADC full scale", .unit = "V", .min = 1e-3, .max = 100.0});
+    v("bias_level_v", bias_level_v, {.doc = "U0: detector level at the bias point", .unit = "V", .min = 1e-6,
+                                     .max = 100.0, .min_open = true});
+    v("v_pi_v", v_pi_v, {.doc = "half-wave voltage of the Y-waveguide", .unit = "V", .min = 0.01, .max = 100.0});
+    v("dac_gain_error", dac_gain_error, {.doc = "relative error of the DAC's 2 pi full scale", .min = -0.5,
+                                         .max = 0.5});
+    v("dac_wrap", dac_wrap, {.doc = "ramp: modulation added after the ramp wraps | total: they wrap together"});
+    v("modulation", modulation, {.doc = "square | four-state | random-walk"});
+    v("gain_loop", gain_loop, {.doc = "the second (2 pi / Vpi) loop"});
+  }
+};
+
+// A crosstalk table as loaded from its CSV: e(R) sampled over one ramp period [0, 2 pi), sorted by phase.
+struct CrosstalkTableData {
+  std::vector<double> ramp_phase_rad;
+  std::vector<double> error_rad;
+};
+
+struct GyroConfig {
+  std::string name = "gyro";
+  OpticsParams optics;
+  LoopParams loop;
+  CrosstalkParams crosstalk;
+  NoiseParams noise;
+  SiteParams site;
+  MountParams mount;
+  SampleParams sample;
+
+  std::string source_file;          // the TOML file it came from ("" when built in code)
+  CrosstalkTableData table_data;    // loaded when crosstalk.model == table
+
+  // Calls f(section) for each section struct, in file order.
+  template <class F>
+  void for_each_section(F&& f) {
+    f(optics);
+    f(loop);
+    f(crosstalk);
+    f(noise);
+    f(site);
+    f(mount);
+    f(sample);
+  }
+};
+
+}  // namespace foglab

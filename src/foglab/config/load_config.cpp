@@ -1,0 +1,203 @@
+#include "foglab/config/load_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+#include <toml++/toml.h>
+
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/config/crosstalk_table_csv.hpp"
+
+namespace foglab {
+namespace {
+
+std::string fmt_bound(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+// The visitor that fills a section struct from its TOML table.
+class TomlLoader {
+ public:
+  TomlLoader(const toml::table* table, std::string_view section, const std::string& file, long section_line,
+             const std::string& base_dir)
+      : table_(table), section_(section), file_(file), section_line_(section_line), base_dir_(base_dir) {}
+
+  template <class T>
+  void operator()(std::string_view key, T& value, const FieldInfo& info) {
+    seen_.insert(std::string(key));
+    const toml::node* node = table_ ? table_->get(key) : nullptr;
+    const std::string qkey = std::string(section_) + "." + std::string(key);
+    if (node == nullptr) {
+      if (info.required) throw InputError(located_message(file_, section_line_, qkey, "required key is missing"));
+      return;
+    }
+    const long line = static_cast<long>(node->source().begin.line);
+    auto fail = [&](const std::string& msg) { throw InputError(located_message(file_, line, qkey, msg)); };
+
+    if constexpr (std::is_same_v<T, bool>) {
+      if (!node->is_boolean()) fail("expected true or false");
+      value = **node->as_boolean();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!node->is_string()) fail("expected a string");
+      value = **node->as_string();
+      if (info.is_path && !value.empty()) {
+        std::filesystem::path p(value);
+        if (p.is_relative()) p = std::filesystem::path(base_dir_) / p;
+        value = p.lexically_normal().string();
+      }
+    } else if constexpr (std::is_enum_v<T>) {
+      if (!node->is_string()) fail("expected a string");
+      const std::string text = **node->as_string();
+      std::string choices;
+      for (const auto& [name, v] : enum_names(T{})) {
+        if (name == text) {
+          value = v;
+          return;
+        }
+        choices += (choices.empty() ? "" : ", ") + std::string("\"") + std::string(name) + "\"";
+      }
+      fail("\"" + text + "\" is not one of " + choices);
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!node->is_integer()) fail("expected an integer");
+      const std::int64_t x = **node->as_integer();
+      check_range(static_cast<double>(x), info, fail);
+      value = static_cast<T>(x);
+    } else {
+      static_assert(std::is_same_v<T, double>);
+      double x = 0.0;
+      if (node->is_integer()) x = static_cast<double>(**node->as_integer());
+      else if (node->is_floating_point()) x = **node->as_floating_point();
+      else fail("expected a number");
+      if (!std::isfinite(x)) fail("must be finite");
+      check_range(x, info, fail);
+      value = x;
+    }
+  }
+
+  void reject_unknown_keys() const {
+    if (!table_) return;
+    for (const auto& [key, node] : *table_) {
+      if (!seen_.contains(std::string(key.str()))) {
+        throw InputError(located_message(file_, static_cast<long>(node.source().begin.line),
+                                         std::string(section_) + "." + std::string(key.str()), "unknown key"));
+      }
+    }
+  }
+
+ private:
+  template <class Fail>
+  static void check_range(double x, const FieldInfo& info, Fail&& fail) {
+    const bool low = info.min_open ? !(x > info.min) : !(x >= info.min);
+    const bool high = info.max_open ? !(x < info.max) : !(x <= info.max);
+    if (low || high) {
+      fail("value " + fmt_bound(x) + " is out of range " + (info.min_open ? "(" : "[") + fmt_bound(info.min) + ", " +
+           fmt_bound(info.max) + (info.max_open ? ")" : "]"));
+    }
+  }
+
+  const toml::table* table_;
+  std::string_view section_;
+  const std::string& file_;
+  long section_line_;
+  const std::string& base_dir_;
+  std::set<std::string> seen_;
+};
+
+GyroConfig from_table(const toml::table& root, const std::string& file, const std::string& base_dir) {
+  GyroConfig config;
+  config.source_file = file;
+  std::set<std::string> known{"name"};
+
+  if (const toml::node* name = root.get("name")) {
+    if (!name->is_string()) {
+      throw InputError(located_message(file, static_cast<long>(name->source().begin.line), "name",
+                                       "expected a string"));
+    }
+    config.name = **name->as_string();
+  }
+
+  config.for_each_section([&](auto& section) {
+    using S = std::remove_reference_t<decltype(section)>;
+    const std::string sname(S::kSection);
+    known.insert(sname);
+    const toml::node* node = root.get(sname);
+    const toml::table* table = nullptr;
+    long line = 0;
+    if (node != nullptr) {
+      table = node->as_table();
+      line = static_cast<long>(node->source().begin.line);
+      if (table == nullptr) throw InputError(located_message(file, line, sname, "expected a [" + sname + "] table"));
+    }
+    TomlLoader loader(table, S::kSection, file, line, base_dir);
+    section.visit(loader);
+    loader.reject_unknown_keys();
+  });
+
+  for (const auto& [key, node] : root) {
+    if (!known.contains(std::string(key.str()))) {
+      throw InputError(located_message(file, static_cast<long>(node.source().begin.line), std::string(key.str()),
+                                       "unknown section or key"));
+    }
+  }
+
+  if (config.crosstalk.model == CrosstalkModel::kTable) {
+    long line = 0;
+    if (const toml::node* xt = root.get("crosstalk")) {
+      if (const toml::node* t = xt->as_table()->get("table")) line = static_cast<long>(t->source().begin.line);
+    }
+    if (config.crosstalk.table.empty()) {
+      throw InputError(located_message(file, line, "crosstalk.table", "model \"table\" needs a table file"));
+    }
+    try {
+      config.table_data = read_crosstalk_table_csv(config.crosstalk.table);
+    } catch (const InputError& e) {
+      throw InputError(located_message(file, line, "crosstalk.table", e.what()));
+    }
+  }
+  validate_config(config);
+  return config;
+}
+
+}  // namespace
+
+void validate_config(const GyroConfig& config) {
+  const std::string& f = config.source_file;
+  if (config.sample.skip_samples >= config.sample.samples_per_tau / 2) {
+    throw InputError(located_message(f, 0, "sample.skip_samples",
+                                     "must be less than half of sample.samples_per_tau (each tau holds two slots)"));
+  }
+  if (config.crosstalk.model == CrosstalkModel::kTable && config.table_data.error_rad.size() < 2) {
+    throw InputError(located_message(f, 0, "crosstalk.table", "a table needs at least two rows"));
+  }
+}
+
+GyroConfig parse_gyro_config(std::string_view toml_text, const std::string& source_name,
+                             const std::string& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw InputError(located_message(source_name, static_cast<long>(e.source().begin.line), "",
+                                     std::string(e.description())));
+  }
+  return from_table(root, source_name, base_dir);
+}
+
+GyroConfig load_gyro_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the config file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string base = std::filesystem::path(path).parent_path().string();
+  if (base.empty()) base = ".";
+  return parse_gyro_config(text.str(), path, base);
+}
+
+}  // namespace foglab

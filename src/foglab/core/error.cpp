@@ -1,0 +1,18 @@
+#include "foglab/core/error.hpp"
+
+namespace foglab {
+
+std::string located_message(const std::string& file, long line, const std::string& key, const std::string& message) {
+  std::string out;
+  out.reserve(file.size() + key.size() + message.size() + 24);
+  if (!file.empty()) {
+    out.append(file);
+    if (line > 0) out.append(":").append(std::to_string(line));
+    out.append(": ");
+  }
+  if (!key.empty()) out.append(key).append(": ");
+  out.append(message);
+  return out;
+}
+
+}  // namespace foglab

@@ -1,0 +1,84 @@
+#include "foglab/core/quantity.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <utility>
+
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+
+namespace foglab {
+namespace {
+
+// Splits "3e-5deg/s" into 3e-5 and "deg/s". The number must be finite and followed only by a suffix.
+std::pair<double, std::string_view> split_number(std::string_view text, const std::string& what) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double value = 0.0;
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr == begin) {
+    throw InputError(what + ": '" + std::string(text) + "' is not a number");
+  }
+  if (!std::isfinite(value)) throw InputError(what + ": '" + std::string(text) + "' is not finite");
+  std::string_view suffix(ptr, static_cast<std::size_t>(end - ptr));
+  while (!suffix.empty() && suffix.front() == ' ') suffix.remove_prefix(1);
+  return {value, suffix};
+}
+
+}  // namespace
+
+std::optional<RateUnit> rate_unit_from_name(std::string_view name) {
+  if (name == "deg/h" || name == "dph") return RateUnit::kDegPerHour;
+  if (name == "deg/s" || name == "dps") return RateUnit::kDegPerSecond;
+  if (name == "rad/s") return RateUnit::kRadPerSecond;
+  if (name == "lsb") return RateUnit::kLsbPerTau;
+  return std::nullopt;
+}
+
+std::string_view rate_unit_name(RateUnit unit) {
+  switch (unit) {
+    case RateUnit::kDegPerHour: return "deg/h";
+    case RateUnit::kDegPerSecond: return "deg/s";
+    case RateUnit::kRadPerSecond: return "rad/s";
+    case RateUnit::kLsbPerTau: return "lsb";
+  }
+  return "?";
+}
+
+RateUnit parse_rate_unit(std::string_view text, const std::string& what) {
+  if (auto u = rate_unit_from_name(text)) return *u;
+  throw InputError(what + ": unknown rate unit '" + std::string(text) + "' (deg/h, deg/s, rad/s, lsb)");
+}
+
+double RateQuantity::to_rad_per_s(double lsb_rate_rad_per_s) const {
+  switch (unit) {
+    case RateUnit::kDegPerHour: return deg_per_h_to_rad_per_s(value);
+    case RateUnit::kDegPerSecond: return deg_per_s_to_rad_per_s(value);
+    case RateUnit::kRadPerSecond: return value;
+    case RateUnit::kLsbPerTau: return value * lsb_rate_rad_per_s;
+  }
+  return value;
+}
+
+RateQuantity parse_rate(std::string_view text, const std::string& what) {
+  auto [value, suffix] = split_number(text, what);
+  if (suffix.empty()) return {value, RateUnit::kDegPerHour};
+  if (auto u = rate_unit_from_name(suffix)) return {value, *u};
+  throw InputError(what + ": unknown rate unit '" + std::string(suffix) + "' (deg/h, deg/s, rad/s, lsb)");
+}
+
+double parse_duration_s(std::string_view text, const std::string& what) {
+  auto [value, suffix] = split_number(text, what);
+  double scale = 0.0;
+  if (suffix.empty() || suffix == "s") scale = 1.0;
+  else if (suffix == "ms") scale = 1e-3;
+  else if (suffix == "min") scale = 60.0;
+  else if (suffix == "h") scale = 3600.0;
+  else throw InputError(what + ": unknown duration unit '" + std::string(suffix) + "' (s, ms, min, h)");
+  return value * scale;
+}
+
+}  // namespace foglab

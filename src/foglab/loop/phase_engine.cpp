@@ -1,0 +1,143 @@
+#include "foglab/loop/phase_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/plant/earth_rate.hpp"
+
+namespace foglab {
+namespace {
+
+PhaseEngine::Ramp make_ramp(const GyroConfig& c) {
+  switch (c.loop.ramp_reset) {
+    case RampReset::kWrap: return RampAccumulator<RampReset::kWrap>({c.loop.ramp_bits});
+    case RampReset::kCentered: return RampAccumulator<RampReset::kCentered>({c.loop.ramp_bits});
+    case RampReset::kBipolar: break;
+  }
+  return RampAccumulator<RampReset::kBipolar>({c.loop.ramp_bits});
+}
+
+}  // namespace
+
+PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, PhaseEngineOptions options)
+    : derived_(derive(config)),
+      source_(std::move(applied_rate)),
+      noise_(static_cast<std::uint64_t>(config.noise.seed), /*stream_id=*/1),
+      ramp_(make_ramp(config)),
+      dac_({config.loop.ramp_bits}),
+      integrator_({config.loop.gain}),
+      crosstalk_(std::make_shared<const CrosstalkCodeTable>(config)),
+      rate_buffer_(kBlock),
+      drive_buffer_(kBlock),
+      noise_buffer_(kBlock) {
+  FOGLAB_CHECK(source_ != nullptr, "the phase engine needs a rate source");
+  if (config.crosstalk.model == CrosstalkModel::kCircuit) {
+    throw InputError(located_message(config.source_file, 0, "crosstalk.model",
+                                     "\"circuit\" crosstalk emerges in the sample engine only (--engine sample)"));
+  }
+  if (options.include_earth_rate) {
+    earth_rate_rad_per_s_ = earth_rate_input_rad_per_s(config.site.latitude_deg, config.mount.axis_azimuth_deg,
+                                                       config.mount.axis_elevation_deg);
+  }
+  const double arw_rad_per_sqrt_s = deg_per_sqrt_h_to_rad_per_sqrt_s(config.noise.arw_deg_per_sqrt_h);
+  noise_sigma_units_ = arw_rad_per_sqrt_s * derived_.sagnac_scale_s / std::sqrt(derived_.tau_s) * kUnitsPerRad;
+  std::visit([&](auto& r) { dac_.reset(r.code()); }, ramp_);
+}
+
+double PhaseEngine::ramp_phase_rad() const {
+  return std::visit([](const auto& r) { return r.phase_rad(); }, ramp_);
+}
+
+double PhaseEngine::unwrapped_ramp_rad() const {
+  const std::int64_t r = std::visit([](const auto& a) { return a.ramp; }, ramp_);
+  return units_to_phase(static_cast<int128>(r) + static_cast<int128>(net_resets_) * kTwoPiUnits);
+}
+
+template <bool kCrosstalk, class R>
+void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
+  // Local copies keep the loop state in registers.
+  R ramp = ramp_state;
+  DacStep dac = dac_;
+  RateIntegrator integrator = integrator_;
+  const std::int64_t* table = kCrosstalk ? crosstalk_->units.data() + crosstalk_->offset : nullptr;
+  const std::int64_t* drive = drive_buffer_.data();
+  int128 sum_s = 0;
+  std::int64_t resets = 0;
+  std::int64_t net = 0;
+  for (std::int64_t i = 0; i < count; ++i) {
+    const std::int64_t code = ramp.code();
+    std::int64_t d = drive[i] + dac.step(code);
+    if constexpr (kCrosstalk) d += table[code];
+    const std::int64_t s = integrator.step(d);
+    const int jump = ramp.step(s);
+    net += jump;
+    resets += (jump != 0);
+    sum_s += s;
+  }
+  ramp_state = ramp;
+  dac_ = dac;
+  integrator_ = integrator;
+  period_sum_s_ += sum_s;
+  period_resets_ += resets;
+  period_net_resets_ += net;
+  total_resets_ += resets;
+  net_resets_ += net;
+}
+
+void PhaseEngine::run(std::int64_t steps) {
+  const double ks_units = derived_.sagnac_scale_s * kUnitsPerRad;
+  while (steps > 0) {
+    const std::int64_t n = std::min(steps, kBlock);
+    const auto un = static_cast<std::size_t>(n);
+    std::span<double> rates(rate_buffer_.data(), un);
+    source_->sample(time_s(), derived_.tau_s, rates);
+    double input_sum = 0.0;
+    for (std::size_t i = 0; i < un; ++i) {
+      const double omega = rates[i] + earth_rate_rad_per_s_;
+      input_sum += omega;
+      drive_buffer_[i] = std::llrint(omega * ks_units);
+    }
+    if (noise_sigma_units_ > 0.0) {
+      std::span<double> w(noise_buffer_.data(), un);
+      noise_.fill(w, noise_sigma_units_);
+      for (std::size_t i = 0; i < un; ++i) drive_buffer_[i] += std::llrint(w[i]);
+    }
+    if (crosstalk_->active) {
+      std::visit([&](auto& r) { kernel<true>(r, n); }, ramp_);
+    } else {
+      std::visit([&](auto& r) { kernel<false>(r, n); }, ramp_);
+    }
+    period_sum_input_ += input_sum;
+    period_steps_ += n;
+    step_ += n;
+    steps -= n;
+  }
+}
+
+void PhaseEngine::advance(std::int64_t steps) {
+  if (steps < 0) throw InputError("advance: negative step count");
+  run(steps);
+}
+
+OutputSample PhaseEngine::next_output() {
+  run(derived_.steps_per_output - period_steps_ % derived_.steps_per_output);
+  OutputSample out;
+  const double n = static_cast<double>(period_steps_);
+  out.time_s = (static_cast<double>(step_) - 0.5 * n) * derived_.tau_s;
+  out.rate_rad_per_s = -units_to_phase(period_sum_s_) / (n * derived_.sagnac_scale_s);
+  out.input_rad_per_s = period_sum_input_ / n;
+  out.ramp_phase_rad = ramp_phase_rad();
+  out.resets = period_resets_;
+  out.net_resets = period_net_resets_;
+  period_steps_ = 0;
+  period_sum_s_ = 0;
+  period_sum_input_ = 0.0;
+  period_resets_ = 0;
+  period_net_resets_ = 0;
+  return out;
+}
+
+}  // namespace foglab

@@ -1,0 +1,109 @@
+// The phase engine: the digital closed loop one transit time tau per step (PHYSICS.md section 3).
+//
+// State at step n: ramp register R_n, rate register s_n (the step that took R_{n-1} to R_n), DAC code c_n = Q(R_n).
+//   d_n     = phi_s(t_n) + Delta_n + e(c_n LSB) + w_n          demodulated error, register units
+//             Delta_n = LSB wrap(c_n - c_{n-1}): the DAC step the interferometer sees (a 2 pi reset is invisible)
+//             phi_s = K_s Omega(t_n), Omega the applied rate plus the earth-rate component of [site]/[mount]
+//             w_n   = white phase noise, sigma = N K_s / sqrt(tau) for an ARW N (rad/sqrt(s))
+//   s_{n+1} = s_n - K d_n                                       rate register (RateIntegrator)
+//   R_{n+1} = reset(R_n + s_{n+1})                              ramp register (RampAccumulator)
+// Output over a period of M steps (M = round(1 / (output_rate tau))): Omega_out = -(sum of s) / (M K_s), i.e. the
+// net ramp travel over the period; time_s is the centre of the period. Initial state: R = s = 0, c = 0.
+// With d replaced by its continuous slow-time limit this is the paper's eq. (2), tau dR/dt + phi_s + e(R) = 0.
+//
+// Variation (reset architecture, crosstalk on/off, noise on/off) is resolved once per block of transit times;
+// the per-step loop has no virtual call and no allocation.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/config/gyro_config.hpp"
+#include "foglab/core/rng.hpp"
+#include "foglab/loop/dac_step.hpp"
+#include "foglab/loop/phase_units.hpp"
+#include "foglab/loop/ramp.hpp"
+#include "foglab/loop/rate_integrator.hpp"
+#include "foglab/plant/crosstalk_code_table.hpp"
+#include "foglab/stimulus/rate_source.hpp"
+
+namespace foglab {
+
+struct PhaseEngineOptions {
+  // Add the earth-rate component of [site]/[mount] to the source. A turntable source that computes the whole
+  // inertial rate itself turns this off.
+  bool include_earth_rate = true;
+};
+
+// One decimated output sample.
+struct OutputSample {
+  double time_s = 0.0;            // centre of the output period
+  double rate_rad_per_s = 0.0;    // gyro output, -(mean feedback step) / K_s
+  double input_rad_per_s = 0.0;   // mean true input rate (applied + earth) over the period
+  double ramp_phase_rad = 0.0;    // R at the end of the period
+  std::int64_t resets = 0;        // 2 pi resets during the period
+  std::int64_t net_resets = 0;    // the same with sign (+1: ramp dropped by 2 pi)
+};
+
+class PhaseEngine {
+ public:
+  using Ramp = std::variant<RampAccumulator<RampReset::kWrap>, RampAccumulator<RampReset::kCentered>,
+                            RampAccumulator<RampReset::kBipolar>>;
+
+  PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, PhaseEngineOptions options = {});
+
+  // Runs one output period and returns its sample.
+  OutputSample next_output();
+  // Runs `steps` transit times; the output accumulators keep running (next_output() continues the period).
+  void advance(std::int64_t steps);
+
+  std::int64_t steps() const { return step_; }
+  double time_s() const { return static_cast<double>(step_) * derived_.tau_s; }
+  std::int64_t steps_per_output() const { return derived_.steps_per_output; }
+  const DerivedQuantities& derived() const { return derived_; }
+
+  double ramp_phase_rad() const;
+  double rate_register_rad() const { return units_to_phase(integrator_.rate); }
+  // The ramp without its resets: R + 2 pi (net resets), the integrated feedback phase since the start.
+  double unwrapped_ramp_rad() const;
+  std::int64_t total_resets() const { return total_resets_; }
+  std::int64_t net_resets() const { return net_resets_; }
+
+ private:
+  static constexpr std::int64_t kBlock = 2048;
+
+  void run(std::int64_t steps);
+  template <bool kCrosstalk, class R>
+  void kernel(R& ramp, std::int64_t count);
+
+  DerivedQuantities derived_;
+  RateSourcePtr source_;
+  double earth_rate_rad_per_s_ = 0.0;
+  double noise_sigma_units_ = 0.0;
+  GaussianStream noise_;
+
+  Ramp ramp_;
+  DacStep dac_;
+  RateIntegrator integrator_;
+  std::shared_ptr<const CrosstalkCodeTable> crosstalk_;  // immutable, shared by copies
+
+  std::int64_t step_ = 0;
+  std::int64_t total_resets_ = 0;
+  std::int64_t net_resets_ = 0;
+
+  // Current output period.
+  std::int64_t period_steps_ = 0;
+  int128 period_sum_s_ = 0;
+  double period_sum_input_ = 0.0;
+  std::int64_t period_resets_ = 0;
+  std::int64_t period_net_resets_ = 0;
+
+  std::vector<double> rate_buffer_;
+  std::vector<std::int64_t> drive_buffer_;
+  std::vector<double> noise_buffer_;
+};
+
+}  // namespace foglab

@@ -1,0 +1,70 @@
+// The ramp accumulator: a wrapping integer register R (2 pi = 2^48 units) that adds the feedback step s each transit
+// time and resets by 2 pi according to the architecture (PHYSICS.md section 3):
+//   wrap      R in [0, 2 pi)                    R <- (R + s) mod 2 pi
+//   centered  R in [-pi, pi)                    R <- ((R + s + pi) mod 2 pi) - pi
+//   bipolar   R in (-2 pi, 2 pi)                R <- R + s, then R -= 2 pi if R >= 2 pi, R += 2 pi if R <= -2 pi
+// step() returns the reset made by this step: +1 (R dropped by 2 pi), -1 (R rose by 2 pi) or 0; |s| < 2 pi.
+// The DAC takes the top bits: code = floor(R / LSB) with LSB = 2 pi / 2^N, so the code spans [0, 2^N) (wrap),
+// [-2^(N-1), 2^(N-1)) (centered) or [-2^N, 2^N) (bipolar, N + 1 DAC bits). code_offset() maps it to [0, code_count()).
+#pragma once
+
+#include <cstdint>
+
+#include "foglab/config/gyro_config.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/loop/phase_units.hpp"
+
+namespace foglab {
+
+template <RampReset A>
+struct RampAccumulator final {
+  struct Params {
+    int dac_bits = 15;  // N
+  };
+
+  explicit RampAccumulator(Params p) : params(p), shift(kPhaseBits - p.dac_bits) {
+    if (p.dac_bits < 2 || p.dac_bits > 24) throw InputError("ramp_bits must lie in [2, 24]");
+  }
+
+  void reset() { ramp = 0; }
+
+  // Adds the step s (register units) and applies the architecture's reset.
+  int step(std::int64_t s) {
+    std::int64_t r = ramp + s;
+    int jump = 0;
+    if constexpr (A == RampReset::kWrap) {
+      jump = static_cast<int>(r >> kPhaseBits);  // -1, 0 or +1 for |s| < 2 pi
+      r &= kTwoPiUnits - 1;
+    } else if constexpr (A == RampReset::kCentered) {
+      const std::int64_t shifted = r + kPiUnits;
+      jump = static_cast<int>(shifted >> kPhaseBits);
+      r = (shifted & (kTwoPiUnits - 1)) - kPiUnits;
+    } else {
+      jump = static_cast<int>(r >= kTwoPiUnits) - static_cast<int>(r <= -kTwoPiUnits);
+      r -= jump * kTwoPiUnits;
+    }
+    ramp = r;
+    return jump;
+  }
+
+  std::int64_t code() const { return ramp >> shift; }  // arithmetic shift: floor
+  std::int64_t code_offset() const {
+    if constexpr (A == RampReset::kWrap) return 0;
+    else if constexpr (A == RampReset::kCentered) return std::int64_t{1} << (params.dac_bits - 1);
+    else return std::int64_t{1} << params.dac_bits;
+  }
+  std::int64_t code_count() const {
+    return A == RampReset::kBipolar ? (std::int64_t{2} << params.dac_bits) : (std::int64_t{1} << params.dac_bits);
+  }
+  double phase_rad() const { return units_to_phase(ramp); }
+
+  Params params;
+  int shift;
+  std::int64_t ramp = 0;  // R, register units
+};
+
+// The lowest and highest ramp phase the architecture allows, rad.
+inline double ramp_range_min_rad(RampReset a) { return a == RampReset::kWrap ? 0.0 : (a == RampReset::kCentered ? -kPi : -kTwoPi); }
+inline double ramp_range_max_rad(RampReset a) { return a == RampReset::kWrap ? kTwoPi : (a == RampReset::kCentered ? kPi : kTwoPi); }
+
+}  // namespace foglab

@@ -1,0 +1,37 @@
+// The first loop's integrator, the rate register (PHYSICS.md section 3):
+//   s_{n+1} = s_n - K d_n
+// s and d in register units (2 pi = 2^48), K in (0, 1] held as the integer K_q = round(K 2^32), the product
+// taken in 128 bits and floored: s_{n+1} = s_n - floor(d_n K_q / 2^32). Output at n + 1 reflects input at n.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "foglab/core/error.hpp"
+#include "foglab/loop/phase_units.hpp"
+
+namespace foglab {
+
+struct RateIntegrator final {
+  struct Params {
+    double gain = 0.25;  // K
+  };
+
+  explicit RateIntegrator(Params p) : params(p) {
+    if (!(p.gain > 0.0 && p.gain <= 1.0)) throw InputError("loop.gain must lie in (0, 1]");
+    gain_q = std::llrint(p.gain * 0x1.0p32);
+  }
+
+  void reset() { rate = 0; }
+
+  std::int64_t step(std::int64_t error_units) {
+    rate -= static_cast<std::int64_t>((static_cast<int128>(error_units) * gain_q) >> 32);
+    return rate;
+  }
+
+  Params params;
+  std::int64_t gain_q = 0;
+  std::int64_t rate = 0;  // s, register units per transit time
+};
+
+}  // namespace foglab

@@ -1,0 +1,61 @@
+// The rate input of an engine: the true inertial rate about the sensitive axis as a function of time,
+// Omega(t) in rad/s. Engines ask for it a block at a time (one virtual call per block, not per transit time):
+//   sample(t0, dt, out): out[i] = Omega(t0 + i dt)
+// Sources are immutable values of time, so engines share them and a copied engine continues identically.
+// Injectors, rate profiles and the turntable plug in here without touching the engines.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace foglab {
+
+class RateSource {
+ public:
+  virtual ~RateSource() = default;
+  virtual void sample(double t0_s, double dt_s, std::span<double> rate_rad_per_s) const = 0;
+};
+
+using RateSourcePtr = std::shared_ptr<const RateSource>;
+
+// Omega(t) = c.
+class ConstantRate final : public RateSource {
+ public:
+  explicit ConstantRate(double rate_rad_per_s) : rate_(rate_rad_per_s) {}
+  void sample(double, double, std::span<double> out) const override {
+    for (double& x : out) x = rate_;
+  }
+
+ private:
+  double rate_;
+};
+
+// Omega(t) = Omega_0 + slope t.
+class LinearRate final : public RateSource {
+ public:
+  LinearRate(double rate0_rad_per_s, double slope_rad_per_s2) : rate0_(rate0_rad_per_s), slope_(slope_rad_per_s2) {}
+  void sample(double t0, double dt, std::span<double> out) const override {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = rate0_ + slope_ * (t0 + static_cast<double>(i) * dt);
+  }
+
+ private:
+  double rate0_;
+  double slope_;
+};
+
+// Omega(t) = f(t), for tests and one-off studies.
+class FunctionRate final : public RateSource {
+ public:
+  explicit FunctionRate(std::function<double(double)> f) : f_(std::move(f)) {}
+  void sample(double t0, double dt, std::span<double> out) const override {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = f_(t0 + static_cast<double>(i) * dt);
+  }
+
+ private:
+  std::function<double(double)> f_;
+};
+
+}  // namespace foglab
