@@ -2,6 +2,7 @@
 // stderr naming the file, line, key or argument), 1 internal error. With --json stdout holds only the JSON object.
 #include <exception>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,19 @@ int main(int argc, char** argv) {
       foglab::cli::register_info(app),
       foglab::cli::register_simulate(app),
   };
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string name = argv[1];
+    bool known = false;
+    std::string names;
+    for (const auto& c : commands) {
+      known = known || c.app->get_name() == name;
+      names += (names.empty() ? "" : ", ") + c.app->get_name();
+    }
+    if (!known) {
+      std::cerr << "foglab: error: unknown command '" << name << "' (commands: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

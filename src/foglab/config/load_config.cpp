@@ -150,7 +150,9 @@ GyroConfig from_table(const toml::table& root, const std::string& file, const st
   if (config.crosstalk.model == CrosstalkModel::kTable) {
     long line = 0;
     if (const toml::node* xt = root.get("crosstalk")) {
-      if (const toml::node* t = xt->as_table()->get("table")) line = static_cast<long>(t->source().begin.line);
+      const toml::node* t = xt->as_table()->get("table");
+      if (t == nullptr) t = xt->as_table()->get("model");
+      line = static_cast<long>(t->source().begin.line);
     }
     if (config.crosstalk.table.empty()) {
       throw InputError(located_message(file, line, "crosstalk.table", "model \"table\" needs a table file"));

@@ -56,7 +56,7 @@ double PhaseEngine::unwrapped_ramp_rad() const {
   return units_to_phase(static_cast<int128>(r) + static_cast<int128>(net_resets_) * kTwoPiUnits);
 }
 
-template <bool kCrosstalk, class R>
+template <bool kCrosstalk, bool kBuffered, class R>
 void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   // Local copies keep the loop state in registers.
   R ramp = ramp_state;
@@ -64,15 +64,24 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   RateIntegrator integrator = integrator_;
   const std::int64_t* table = kCrosstalk ? crosstalk_->units.data() + crosstalk_->offset : nullptr;
   const std::int64_t* drive = drive_buffer_.data();
+  const std::int64_t base = affine_base_units_;
+  const std::int64_t slope_q = affine_slope_q_;
+  std::int64_t slope_acc = 0;
   int128 sum_s = 0;
   std::int64_t resets = 0;
   std::int64_t net = 0;
   for (std::int64_t i = 0; i < count; ++i) {
     const std::int64_t code = ramp.code();
-    std::int64_t d = drive[i] + dac.step(code);
+    std::int64_t d = dac.step(code);
+    if constexpr (kBuffered) {
+      d += drive[i];
+    } else {
+      d += base + (slope_acc >> 32);
+      slope_acc += slope_q;
+    }
     if constexpr (kCrosstalk) d += table[code];
     const std::int64_t s = integrator.step(d);
-    const int jump = ramp.step(s);
+    const std::int64_t jump = ramp.step(s);
     net += jump;
     resets += (jump != 0);
     sum_s += s;
@@ -92,25 +101,42 @@ void PhaseEngine::run(std::int64_t steps) {
   while (steps > 0) {
     const std::int64_t n = std::min(steps, kBlock);
     const auto un = static_cast<std::size_t>(n);
-    std::span<double> rates(rate_buffer_.data(), un);
-    source_->sample(time_s(), derived_.tau_s, rates);
-    double input_sum = 0.0;
-    for (std::size_t i = 0; i < un; ++i) {
-      const double omega = rates[i] + earth_rate_rad_per_s_;
-      input_sum += omega;
-      drive_buffer_[i] = std::llrint(omega * ks_units);
-    }
-    if (noise_sigma_units_ > 0.0) {
-      std::span<double> w(noise_buffer_.data(), un);
-      noise_.fill(w, noise_sigma_units_);
-      for (std::size_t i = 0; i < un; ++i) drive_buffer_[i] += std::llrint(w[i]);
-    }
-    if (crosstalk_->active) {
-      std::visit([&](auto& r) { kernel<true>(r, n); }, ramp_);
+    const double dn = static_cast<double>(n);
+    double rate0 = 0.0;
+    double slope = 0.0;
+    const bool affine = noise_sigma_units_ == 0.0 && source_->affine(time_s(), derived_.tau_s, rate0, slope);
+    if (affine) {
+      rate0 += earth_rate_rad_per_s_;
+      affine_base_units_ = std::llrint(rate0 * ks_units);
+      affine_slope_q_ = std::llrint(slope * ks_units * 0x1.0p32);
+      period_sum_input_ += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
     } else {
-      std::visit([&](auto& r) { kernel<false>(r, n); }, ramp_);
+      std::span<double> rates(rate_buffer_.data(), un);
+      source_->sample(time_s(), derived_.tau_s, rates);
+      double input_sum = 0.0;
+      for (std::size_t i = 0; i < un; ++i) {
+        const double omega = rates[i] + earth_rate_rad_per_s_;
+        input_sum += omega;
+        drive_buffer_[i] = std::llrint(omega * ks_units);
+      }
+      if (noise_sigma_units_ > 0.0) {
+        std::span<double> w(noise_buffer_.data(), un);
+        noise_.fill(w, noise_sigma_units_);
+        for (std::size_t i = 0; i < un; ++i) drive_buffer_[i] += std::llrint(w[i]);
+      }
+      period_sum_input_ += input_sum;
     }
-    period_sum_input_ += input_sum;
+    std::visit(
+        [&](auto& r) {
+          if (crosstalk_->active) {
+            if (affine) kernel<true, false>(r, n);
+            else kernel<true, true>(r, n);
+          } else {
+            if (affine) kernel<false, false>(r, n);
+            else kernel<false, true>(r, n);
+          }
+        },
+        ramp_);
     period_steps_ += n;
     step_ += n;
     steps -= n;

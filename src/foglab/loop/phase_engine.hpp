@@ -76,7 +76,9 @@ class PhaseEngine {
   static constexpr std::int64_t kBlock = 2048;
 
   void run(std::int64_t steps);
-  template <bool kCrosstalk, class R>
+  // The drive phi_s + w per step comes from drive_buffer_ (kBuffered) or, for an affine noiseless source, from
+  // drive = base + floor(i slope_q / 2^32), with base and slope_q set by run().
+  template <bool kCrosstalk, bool kBuffered, class R>
   void kernel(R& ramp, std::int64_t count);
 
   DerivedQuantities derived_;
@@ -101,6 +103,8 @@ class PhaseEngine {
   std::int64_t period_resets_ = 0;
   std::int64_t period_net_resets_ = 0;
 
+  std::int64_t affine_base_units_ = 0;
+  std::int64_t affine_slope_q_ = 0;  // register units per step, 32 fractional bits
   std::vector<double> rate_buffer_;
   std::vector<std::int64_t> drive_buffer_;
   std::vector<double> noise_buffer_;

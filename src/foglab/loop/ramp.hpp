@@ -29,18 +29,18 @@ struct RampAccumulator final {
   void reset() { ramp = 0; }
 
   // Adds the step s (register units) and applies the architecture's reset.
-  int step(std::int64_t s) {
+  std::int64_t step(std::int64_t s) {
     std::int64_t r = ramp + s;
-    int jump = 0;
+    std::int64_t jump = 0;
     if constexpr (A == RampReset::kWrap) {
-      jump = static_cast<int>(r >> kPhaseBits);  // -1, 0 or +1 for |s| < 2 pi
+      jump = r >> kPhaseBits;  // -1, 0 or +1 for |s| < 2 pi
       r &= kTwoPiUnits - 1;
     } else if constexpr (A == RampReset::kCentered) {
       const std::int64_t shifted = r + kPiUnits;
-      jump = static_cast<int>(shifted >> kPhaseBits);
+      jump = shifted >> kPhaseBits;
       r = (shifted & (kTwoPiUnits - 1)) - kPiUnits;
     } else {
-      jump = static_cast<int>(r >= kTwoPiUnits) - static_cast<int>(r <= -kTwoPiUnits);
+      jump = static_cast<std::int64_t>(r >= kTwoPiUnits) - static_cast<std::int64_t>(r <= -kTwoPiUnits);
       r -= jump * kTwoPiUnits;
     }
     ramp = r;

@@ -1,0 +1,163 @@
+// The CLI end to end: SPEC.md fields, exit codes (0 ok, 2 bad input with one line on stderr), pure JSON on stdout.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("foglab_cli_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunResult run(const std::string& args) {
+    const fs::path out = dir_ / "stdout";
+    const fs::path err = dir_ / "stderr";
+    const std::string cmd = std::string(FOGLAB_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() +
+                            " </dev/null";
+    const int raw = std::system(cmd.c_str());
+    RunResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  static std::string example() { return std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml"; }
+
+  // Bad input: status 2, nothing on stdout, exactly one line on stderr.
+  void expect_bad_input(const std::string& args, const std::string& fragment) {
+    const RunResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << args << "\n" << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << args << "\n" << r.err;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, InfoJsonHasTheSpecFieldsForThePapersGyro) {
+  const RunResult r = run("info " + example() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["tau_s"].get<double>(), 10.77e-6, 0.01e-6);
+  EXPECT_NEAR(j["eigen_frequency_hz"].get<double>(), 46.41e3, 10.0);
+  EXPECT_NEAR(j["sagnac_scale_s"].get<double>(), 3.570, 0.001);
+  EXPECT_NEAR(j["lsb_rate_deg_per_h"].get<double>(), 11.08, 0.005);
+  EXPECT_NEAR(j["earth_rate_horizontal_deg_per_h"].get<double>(), 11.525, 0.001);
+  // Bipolar linear, k = 1.6e-7: |phi_s| < 2 pi k, i.e. +-0.0581 deg/h.
+  ASSERT_TRUE(j["dead_band_theory_deg_per_h"].is_array());
+  EXPECT_NEAR(j["dead_band_theory_deg_per_h"][0].get<double>(), -0.0581, 0.0001);
+  EXPECT_NEAR(j["dead_band_theory_deg_per_h"][1].get<double>(), 0.0581, 0.0001);
+}
+
+TEST_F(Cli, InfoWithoutCrosstalkHasNullDeadBand) {
+  const std::string cfg = write("g.toml", "[optics]\ncoil_length_m = 1000\ncoil_diameter_m = 0.1\nwavelength_nm = 1310\n");
+  const RunResult r = run("info " + cfg + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["dead_band_theory_deg_per_h"].is_null());
+  const RunResult text = run("info " + cfg);
+  EXPECT_EQ(text.status, 0);
+  EXPECT_NE(text.out.find("transit time"), std::string::npos);
+}
+
+TEST_F(Cli, SimulateJsonInsideAndOutsideTheBand) {
+  RunResult r = run("simulate " + example() + " --rate 0.03 --duration 300 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* f : {"mean_rate_deg_per_h", "duration_s", "steps", "resets", "locked"}) {
+    EXPECT_TRUE(j.contains(f)) << f;
+  }
+  EXPECT_TRUE(j["locked"].get<bool>());
+  EXPECT_EQ(j["resets"].get<int>(), 0);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 300.0, 1e-5);
+  r = run("simulate " + example() + " --rate 2 --duration 60 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["locked"].get<bool>());
+  // Far outside the band (x = 0.029) the exact form is within 0.1% of the input; 60 s hold ~30 resets.
+  EXPECT_NEAR(j["mean_rate_deg_per_h"].get<double>(), j["theory_rate_deg_per_h"].get<double>(), 0.01);
+  EXPECT_GT(j["resets"].get<int>(), 25);
+}
+
+TEST_F(Cli, SimulateWritesCsvAndNpyTraces) {
+  const std::string csv = (dir_ / "t.csv").string();
+  RunResult r = run("simulate " + example() + " --rate 1deg/s --duration 0.1 --out " + csv + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = slurp(csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "time_s,rate_deg_per_h,applied_deg_per_h,ramp_phase_rad,resets");
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 11);  // header + 10 samples at 100 Hz
+  const std::string npy = (dir_ / "t.npy").string();
+  r = run("simulate " + example() + " --rate 1deg/s --duration 0.1 --out " + npy);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(npy).substr(1, 5), "NUMPY");
+}
+
+TEST_F(Cli, SameSeedSameOutputDifferentSeedDifferent) {
+  const std::string cfg = write("n.toml", slurp(example()) + "");
+  std::string text = slurp(example());
+  text.replace(text.find("arw_deg_per_sqrt_h = 0.0"), 24, "arw_deg_per_sqrt_h = 0.01");
+  const std::string noisy = write("noisy.toml", text);
+  const RunResult a = run("simulate " + noisy + " --rate 1 --duration 2 --json");
+  const RunResult b = run("simulate " + noisy + " --rate 1 --duration 2 --json");
+  const RunResult c = run("simulate " + noisy + " --rate 1 --duration 2 --json --seed 9");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(nlohmann::json::parse(a.out)["mean_rate_deg_per_h"], nlohmann::json::parse(c.out)["mean_rate_deg_per_h"]);
+}
+
+TEST_F(Cli, BadInputExitsTwoWithOneLine) {
+  const std::string bad_key = write("bad.toml", "[optics]\ncoil_length_m = 2200\ncoil_diameter_m = 0.12\n"
+                                                "wavelength_nm = 1550\n[loop]\ngain = 2\n");
+  expect_bad_input("info " + bad_key + " --json", "bad.toml:6: loop.gain");
+  expect_bad_input("info " + (dir_ / "missing.toml").string(), "missing.toml");
+  expect_bad_input("simulate " + example() + " --rate fast", "--rate");
+  expect_bad_input("simulate " + example() + " --rate 1deg/min --json", "--rate");
+  expect_bad_input("simulate " + example() + " --rate 100deg/s", "unambiguous range");
+  expect_bad_input("simulate " + example() + " --duration -5", "--duration");
+  expect_bad_input("simulate " + example() + " --duration nan", "--duration");
+  expect_bad_input("simulate " + example() + " --engine sample --json", "--engine sample");
+  expect_bad_input("simulate " + example() + " --engine warp", "--engine");
+  expect_bad_input("simulate " + example() + " --out " + (dir_ / "t.txt").string(), "unsupported extension");
+  expect_bad_input("simulate " + example() + " --out " + (dir_ / "no/dir/t.csv").string(), "cannot write");
+  expect_bad_input("simulate " + example() + " --bogus", "bogus");
+  expect_bad_input("", "subcommand");
+  expect_bad_input("frobnicate", "frobnicate");
+  expect_bad_input("simulate", "gyro");
+}
+
+TEST_F(Cli, HelpAndVersionExitZero) {
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_EQ(run("simulate --help").status, 0);
+  EXPECT_EQ(run("--version").status, 0);
+}
+
+}  // namespace
