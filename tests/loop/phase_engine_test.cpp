@@ -346,3 +346,42 @@ TEST(PhaseEngine, CircuitCrosstalkIsRejected) {
 
 }  // namespace
 }  // namespace foglab
+
+namespace foglab {
+namespace {
+
+TEST(PhaseEngine, TableModelFollowsItsNumericTheory) {
+  // A table sampled from e = A sin(R) at 256 points: its lock interval is [-max e, -min e] of the samples, and
+  // outside it the engine reads the numerically integrated closed form 2 pi tau / T (T = tau integral dR/|phi + e|).
+  const double a = 2e-4;
+  GyroConfig c = test::sine_gyro(a, 0.0, RampReset::kBipolar);
+  c.crosstalk.model = CrosstalkModel::kTable;
+  for (int i = 0; i < 256; ++i) {
+    const double r = kTwoPi * i / 256.0;
+    c.table_data.ramp_phase_rad.push_back(r);
+    c.table_data.error_rad.push_back(a * std::sin(r));
+  }
+  const auto band = lock_interval_phase(c);
+  ASSERT_TRUE(band.has_value());
+  EXPECT_DOUBLE_EQ(band->upper_rad, a);
+  EXPECT_DOUBLE_EQ(band->lower_rad, -a);
+  const double lsb = derive(c).lsb_phase_rad;
+  for (double phi_over_a : {1.3, -2.0, 5.0}) {
+    const double phi = phi_over_a * a;
+    const double theory = measured_phase_rad(c, phi);
+    // Linear interpolation of 256 samples of a sine departs from it by at most eps = A (2 pi / 256)^2 / 8, which
+    // changes integral dR/|phi + e| by a relative eps / (|phi| - A) at most: the table's closed form lies that close
+    // to the sine's.
+    const double eps = a * std::pow(kTwoPi / 256.0, 2) / 8.0;
+    const double sine = std::copysign(std::sqrt(phi * phi - a * a), phi);
+    EXPECT_NEAR(theory / sine, 1.0, 2.0 * eps / (std::abs(phi) - a) + 1e-6);
+    PhaseEngine e = engine_at_phase(c, phi);
+    const CycleMeasurement m = measure_cycles(e, 10, kTwoPi / std::abs(theory));
+    EXPECT_NEAR(m.measured_phase_rad / theory, 1.0, 2.0 * a / c.loop.gain + a * lsb / std::abs(theory) + 1e-3);
+  }
+  EXPECT_TRUE(locked_at(c, 0.9 * a, 400000));
+  EXPECT_FALSE(locked_at(c, 1.1 * a, 400000));
+}
+
+}  // namespace
+}  // namespace foglab
