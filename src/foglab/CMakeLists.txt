@@ -7,7 +7,7 @@ foglab_add_layer(stimulus DEPS foglab::core)
 foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp
                  DEPS foglab::plant foglab::stimulus)
 foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp DEPS foglab::core fmt::fmt)
-foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp
+foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/inject_command.cpp
                  DEPS foglab::loop foglab::io CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(foglab cli/main.cpp)

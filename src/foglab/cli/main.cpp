@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   std::vector<foglab::cli::Command> commands{
       foglab::cli::register_info(app),
       foglab::cli::register_simulate(app),
+      foglab::cli::register_inject(app),
   };
   if (argc > 1 && argv[1][0] != '-') {
     const std::string name = argv[1];
