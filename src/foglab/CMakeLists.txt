@@ -6,9 +6,16 @@ foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cp
 foglab_add_layer(stimulus DEPS foglab::core)
 foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp
                  DEPS foglab::plant foglab::stimulus)
-foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp DEPS foglab::core fmt::fmt)
+foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
+                 io/line_source.cpp io/log_reader.cpp io/delimited_log_reader.cpp io/json_lines_log_reader.cpp
+                 io/npy_log_reader.cpp io/timestamp_check.cpp
+                 DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_terms.cpp
+                 DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/inject_command.cpp
-                 DEPS foglab::loop foglab::io CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+                 cli/log_options.cpp cli/allan_command.cpp
+                 DEPS foglab::loop foglab::io foglab::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(foglab cli/main.cpp)
 target_link_libraries(foglab PRIVATE foglab::cli_lib)

@@ -17,5 +17,6 @@ struct Command {
 Command register_info(CLI::App& root);
 Command register_simulate(CLI::App& root);
 Command register_inject(CLI::App& root);
+Command register_allan(CLI::App& root);
 
 }  // namespace foglab::cli

@@ -1,0 +1,138 @@
+#include "foglab/cli/log_options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/config/load_config.hpp"
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/core/quantity.hpp"
+
+namespace foglab::cli {
+namespace {
+
+std::optional<std::size_t> find_name(const LogReader& r, const std::string& name) {
+  for (std::size_t i = 0; i < r.columns().size(); ++i) {
+    if (r.columns()[i] == name) return i;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void add_log_options(CLI::App& app, LogOptions& o, bool with_applied) {
+  app.add_option("log", o.path, "log file: .csv/.tsv/.txt, .jsonl or .npy")->required()->type_name("LOG");
+  app.add_option("--rate-col", o.rate_col,
+                 with_applied ? "gyro output column, name or 0-based index (default rate_deg_per_h)"
+                              : "rate column(s), name or 0-based index, comma-separated (default rate_deg_per_h)")
+      ->type_name("C");
+  app.add_option("--time-col", o.time_col, "time column in s (default time_s when present; 'none' to ignore)")
+      ->type_name("C");
+  if (with_applied) {
+    app.add_option("--applied-col", o.applied_col, "applied-rate column (default applied_deg_per_h)")->type_name("C");
+  }
+  app.add_option("--units", o.units, "rate unit of the log: deg/h, deg/s, rad/s, lsb (default deg/h)")
+      ->type_name("U");
+  app.add_option("--gyro", o.gyro, "gyro configuration, for --units lsb")->type_name("GYRO.toml");
+  app.add_option("--rate-hz", o.rate_hz, "nominal sample rate, for a missing or jittered time column")
+      ->type_name("F");
+}
+
+double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path) {
+  const RateUnit unit = parse_rate_unit(units, "--units");
+  switch (unit) {
+    case RateUnit::kDegPerHour: return 1.0;
+    case RateUnit::kDegPerSecond: return kSecondsPerHour;
+    case RateUnit::kRadPerSecond: return rad_per_s_to_deg_per_h(1.0);
+    case RateUnit::kLsbPerTau:
+      if (gyro_path.empty()) throw InputError("--units lsb: needs --gyro GYRO.toml for the rate of one LSB");
+      return derive(load_gyro_config(gyro_path)).lsb_rate_deg_per_h;
+  }
+  return 1.0;
+}
+
+OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_several_rates) {
+  if (o.rate_hz != 0.0 && !(o.rate_hz > 0.0 && std::isfinite(o.rate_hz))) {
+    throw InputError("--rate-hz: must be a positive number");
+  }
+  OpenedLog log;
+  log.to_deg_per_h = unit_to_deg_per_h(o.units, o.gyro);
+  log.nominal_interval_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : 0.0;
+  log.reader = open_log(o.path);
+  const LogReader& r = *log.reader;
+
+  if (o.time_col == "none") {
+  } else if (!o.time_col.empty()) {
+    log.time_column = r.column_index(o.time_col, "--time-col");
+  } else {
+    log.time_column = find_name(r, "time_s");
+  }
+  if (!o.rate_col.empty()) {
+    std::stringstream ss(o.rate_col);
+    std::string item;
+    while (std::getline(ss, item, ',')) log.rate_columns.push_back(r.column_index(item, "--rate-col"));
+    if (log.rate_columns.empty()) throw InputError("--rate-col: empty");
+    if (!allow_several_rates && log.rate_columns.size() > 1) throw InputError("--rate-col: give one column");
+  } else if (auto c = find_name(r, "rate_deg_per_h")) {
+    log.rate_columns.push_back(*c);
+  } else if (r.columns().size() == 1) {
+    log.rate_columns.push_back(0);
+  } else {
+    std::string known;
+    for (std::size_t i = 0; i < r.columns().size(); ++i) known += (i ? ", " : "") + r.columns()[i];
+    throw InputError(o.path + ": --rate-col: which column holds the rate? (columns: " + known + ")");
+  }
+  if (want_applied) {
+    if (!o.applied_col.empty()) {
+      log.applied_column = r.column_index(o.applied_col, "--applied-col");
+    } else {
+      log.applied_column = find_name(r, "applied_deg_per_h");
+    }
+  }
+  std::vector<std::size_t> selected = log.rate_columns;
+  if (log.applied_column) selected.push_back(*log.applied_column);
+  if (log.time_column) selected.push_back(*log.time_column);
+  log.reader->select(selected);
+  return log;
+}
+
+nlohmann::ordered_json timestamps_json(const TimestampReport& t) {
+  nlohmann::ordered_json j;
+  j["samples"] = t.samples;
+  j["first_s"] = t.first_s;
+  j["last_s"] = t.last_s;
+  j["mean_interval_s"] = t.mean_interval_s;
+  j["min_interval_s"] = t.min_interval_s;
+  j["max_interval_s"] = t.max_interval_s;
+  j["jitter_rms_s"] = t.jitter_rms_s;
+  j["reference_interval_s"] = t.reference_interval_s;
+  j["gaps"] = t.gaps;
+  j["largest_gap_s"] = t.largest_gap_s;
+  j["first_gap_line"] = t.first_gap_line;
+  return j;
+}
+
+std::vector<std::string> timestamp_warnings(const TimestampReport& t, double nominal) {
+  std::vector<std::string> w;
+  if (t.samples < 2) return w;
+  if (t.jitter_rms_s > 0.01 * t.mean_interval_s) {
+    w.push_back(fmt::format("time is jittered: interval rms {:.3g} s about a mean of {:.6g} s{}", t.jitter_rms_s,
+                            t.mean_interval_s, nominal > 0.0 ? "" : "; tau0 is the mean interval (--rate-hz sets it)"));
+  }
+  if (t.gaps > 0) {
+    w.push_back(fmt::format("{} gap(s) longer than {:g} x {:.6g} s, the largest {:.6g} s, the first ending at line "
+                            "{}: Allan deviation assumes uniform sampling",
+                            t.gaps, TimestampCheck::kGapFactor, t.reference_interval_s, t.largest_gap_s,
+                            t.first_gap_line));
+  }
+  if (nominal > 0.0 && std::abs(t.mean_interval_s - nominal) > 0.01 * nominal) {
+    w.push_back(fmt::format("the mean interval {:.6g} s differs from --rate-hz's {:.6g} s by more than 1%",
+                            t.mean_interval_s, nominal));
+  }
+  return w;
+}
+
+}  // namespace foglab::cli

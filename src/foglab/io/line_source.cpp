@@ -1,0 +1,70 @@
+#include "foglab/io/line_source.hpp"
+
+#include <cstring>
+
+#include "foglab/core/error.hpp"
+
+namespace foglab {
+
+namespace {
+constexpr std::size_t kChunk = std::size_t{1} << 20;
+}
+
+LineSource::LineSource(const std::string& path) : path_(path), buffer_(kChunk) {
+  file_ = std::fopen(path.c_str(), "rb");
+  if (!file_) throw InputError(located_message(path, 0, "", std::string("cannot open: ") + std::strerror(errno)));
+}
+
+LineSource::~LineSource() {
+  if (file_) std::fclose(file_);
+}
+
+// Moves the unread tail to the front and appends the next chunk; grows the buffer for lines longer than it.
+bool LineSource::refill() {
+  if (eof_) return false;
+  const std::size_t tail = end_ - begin_;
+  if (begin_ > 0) std::memmove(buffer_.data(), buffer_.data() + begin_, tail);
+  begin_ = 0;
+  end_ = tail;
+  if (buffer_.size() - end_ < kChunk / 2) buffer_.resize(buffer_.size() * 2);
+  const std::size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
+  if (got == 0) {
+    if (std::ferror(file_)) throw InputError(located_message(path_, line_, "", "read error"));
+    eof_ = true;
+    return false;
+  }
+  end_ += got;
+  return true;
+}
+
+bool LineSource::next(std::string_view& line) {
+  std::size_t scanned = begin_;
+  for (;;) {
+    const char* start = buffer_.data() + scanned;
+    const void* nl = std::memchr(start, '\n', end_ - scanned);
+    if (nl) {
+      const auto pos = static_cast<std::size_t>(static_cast<const char*>(nl) - buffer_.data());
+      std::size_t len = pos - begin_;
+      if (len > 0 && buffer_[begin_ + len - 1] == '\r') --len;
+      line = std::string_view(buffer_.data() + begin_, len);
+      begin_ = pos + 1;
+      ++line_;
+      unterminated_ = false;
+      return true;
+    }
+    const std::size_t offset = end_ - begin_;
+    if (!refill()) {
+      if (end_ == begin_) return false;
+      std::size_t len = end_ - begin_;
+      if (buffer_[begin_ + len - 1] == '\r') --len;
+      line = std::string_view(buffer_.data() + begin_, len);
+      begin_ = end_;
+      ++line_;
+      unterminated_ = true;
+      return true;
+    }
+    scanned = begin_ + offset;
+  }
+}
+
+}  // namespace foglab

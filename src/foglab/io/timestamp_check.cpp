@@ -1,0 +1,77 @@
+#include "foglab/io/timestamp_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "foglab/core/error.hpp"
+
+namespace foglab {
+
+TimestampCheck::TimestampCheck(std::string path, std::string column, double nominal_interval_s)
+    : path_(std::move(path)), column_(std::move(column)) {
+  r_.reference_interval_s = nominal_interval_s;
+}
+
+void TimestampCheck::add(double t, long line) {
+  if (r_.samples == 0) {
+    r_.first_s = t;
+  } else {
+    const double dt = t - previous_;
+    if (!(dt > 0.0)) {
+      throw InputError(located_message(path_, line, column_,
+                                       fmt::format("time is not increasing ({:.17g} s after {:.17g} s)", t, previous_)));
+    }
+    ++intervals_;
+    const double delta = dt - mean_;
+    mean_ += delta / static_cast<double>(intervals_);
+    m2_ += delta * (dt - mean_);
+    r_.min_interval_s = intervals_ == 1 ? dt : std::min(r_.min_interval_s, dt);
+    r_.max_interval_s = std::max(r_.max_interval_s, dt);
+    if (r_.reference_interval_s > 0.0) {
+      count_gap(dt, line);
+    } else {
+      early_.emplace_back(dt, line);
+      if (early_.size() == kReferenceIntervals) fix_reference();
+    }
+  }
+  previous_ = t;
+  r_.last_s = t;
+  ++r_.samples;
+}
+
+void TimestampCheck::count_gap(double dt, long line) {
+  if (dt > kGapFactor * r_.reference_interval_s) {
+    if (r_.gaps == 0) r_.first_gap_line = line;
+    ++r_.gaps;
+    r_.largest_gap_s = std::max(r_.largest_gap_s, dt);
+  }
+}
+
+void TimestampCheck::fix_reference() {
+  std::vector<double> sorted;
+  sorted.reserve(early_.size());
+  for (const auto& e : early_) sorted.push_back(e.first);
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+  r_.reference_interval_s = sorted[sorted.size() / 2];
+  for (const auto& [dt, line] : early_) count_gap(dt, line);
+  early_.clear();
+  early_.shrink_to_fit();
+}
+
+TimestampReport TimestampCheck::report() const {
+  TimestampReport out = r_;
+  if (out.reference_interval_s <= 0.0 && !early_.empty()) {
+    TimestampCheck copy = *this;
+    copy.fix_reference();
+    out = copy.r_;
+  }
+  if (intervals_ > 0) {
+    out.mean_interval_s = (out.last_s - out.first_s) / static_cast<double>(intervals_);
+    out.jitter_rms_s = std::sqrt(m2_ / static_cast<double>(intervals_));
+  }
+  return out;
+}
+
+}  // namespace foglab

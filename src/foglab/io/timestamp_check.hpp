@@ -1,0 +1,54 @@
+// Checks the time column of a log as it streams past: strictly increasing (else InputError naming the line), and
+// a summary of the sampling: mean interval (last - first) / (n - 1), its jitter (rms of interval - mean), and gaps.
+// A gap is an interval longer than 2.5 reference intervals, the reference being the nominal one when the user gives
+// it (--rate-hz) or else the median of the first 1000 intervals. Jitter of host timestamps does not accumulate, a
+// lost sample does: 2.5 keeps a jittered stamp (up to 2x here, e.g. the KVH log) from counting as a gap.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace foglab {
+
+struct TimestampReport {
+  std::int64_t samples = 0;
+  double first_s = 0.0;
+  double last_s = 0.0;
+  double mean_interval_s = 0.0;
+  double min_interval_s = 0.0;
+  double max_interval_s = 0.0;
+  double jitter_rms_s = 0.0;
+  double reference_interval_s = 0.0;  // the interval gaps are measured against
+  std::int64_t gaps = 0;
+  double largest_gap_s = 0.0;
+  long first_gap_line = 0;
+};
+
+class TimestampCheck {
+ public:
+  static constexpr double kGapFactor = 2.5;
+  static constexpr std::size_t kReferenceIntervals = 1000;
+
+  // nominal_interval_s = 0: unknown, estimated from the data.
+  TimestampCheck(std::string path, std::string column, double nominal_interval_s = 0.0);
+
+  void add(double t_s, long line);
+  TimestampReport report() const;
+
+ private:
+  void count_gap(double dt, long line);
+  void fix_reference();
+
+  std::string path_;
+  std::string column_;
+  TimestampReport r_;
+  double previous_ = 0.0;
+  // Welford on the intervals.
+  std::int64_t intervals_ = 0;
+  double mean_ = 0.0;
+  double m2_ = 0.0;
+  std::vector<std::pair<double, long>> early_;  // intervals seen before the reference was known
+};
+
+}  // namespace foglab
