@@ -11,10 +11,11 @@ foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/npy_log_reader.cpp io/timestamp_check.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_terms.cpp
+foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_terms.cpp analysis/block_average.cpp
+                 analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/inject_command.cpp
-                 cli/log_options.cpp cli/allan_command.cpp
+                 cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp
                  DEPS foglab::loop foglab::io foglab::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(foglab cli/main.cpp)

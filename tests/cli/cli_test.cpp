@@ -144,7 +144,8 @@ TEST_F(Cli, BadInputExitsTwoWithOneLine) {
   expect_bad_input("simulate " + example() + " --rate 100deg/s", "unambiguous range");
   expect_bad_input("simulate " + example() + " --duration -5", "--duration");
   expect_bad_input("simulate " + example() + " --duration nan", "--duration");
-  expect_bad_input("simulate " + example() + " --engine sample --json", "--engine sample");
+  expect_bad_input("characterize " + example() + " --points 1 --json", "--points");
+  expect_bad_input("characterize " + example() + " --engine warp", "--engine");
   expect_bad_input("simulate " + example() + " --engine warp", "--engine");
   expect_bad_input("simulate " + example() + " --out " + (dir_ / "t.txt").string(), "unsupported extension");
   expect_bad_input("simulate " + example() + " --out " + (dir_ / "no/dir/t.csv").string(), "cannot write");
@@ -152,6 +153,34 @@ TEST_F(Cli, BadInputExitsTwoWithOneLine) {
   expect_bad_input("", "subcommand");
   expect_bad_input("frobnicate", "frobnicate");
   expect_bad_input("simulate", "gyro");
+}
+
+TEST_F(Cli, SampleEngineSimulateAndCharacterizeHaveTheSpecFields) {
+  // The sample engine runs the same config as the phase engine; far outside the band it reads the rate. Detector
+  // noise (0.001 deg/sqrt(h): 9 ADC LSB per sample) dithers the ADC, whose dead zone LSB / (2 U0) would otherwise
+  // hold the loop anywhere within 3.5 deg/h; the mean over 0.5 s then scatters by 0.085 deg/h.
+  std::string text = slurp(example());
+  const std::string quiet = "arw_deg_per_sqrt_h = 0.0";
+  ASSERT_NE(text.find(quiet), std::string::npos);
+  text.replace(text.find(quiet), quiet.size(), "arw_deg_per_sqrt_h = 0.001");
+  const std::string noisy = write("noisy.toml", text);
+  const RunResult s = run("simulate " + noisy + " --engine sample --rate 30 --duration 0.5 --json");
+  ASSERT_EQ(s.status, 0) << s.err;
+  const auto j = nlohmann::json::parse(s.out);
+  for (const char* key : {"mean_rate_deg_per_h", "duration_s", "steps", "resets", "locked"}) EXPECT_TRUE(j.contains(key));
+  EXPECT_EQ(j["engine"], "sample");
+  EXPECT_NEAR(j["mean_rate_deg_per_h"].get<double>(), 30.0, 0.4);
+  EXPECT_FALSE(j["locked"].get<bool>());
+  for (const char* engine : {"phase", "sample"}) {
+    const RunResult c = run("characterize " + example() + " --points 32 --engine " + std::string(engine) + " --json");
+    ASSERT_EQ(c.status, 0) << c.err;
+    const auto k = nlohmann::json::parse(c.out);
+    EXPECT_EQ(k["ramp_phase_rad"].size(), 32u);
+    EXPECT_EQ(k["error_rad"].size(), 32u);
+    // k = 1.6e-7 bipolar: +-0.0585 deg/h, sampled at 32 midpoints: 31/32 of it.
+    EXPECT_NEAR(k["predicted_upper_deg_per_h"].get<double>(), 0.0585 * 31.0 / 32.0, 0.001) << engine;
+    EXPECT_NEAR(k["predicted_lower_deg_per_h"].get<double>(), -0.0585 * 31.0 / 32.0, 0.001) << engine;
+  }
 }
 
 TEST_F(Cli, HelpAndVersionExitZero) {

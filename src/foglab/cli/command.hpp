@@ -18,5 +18,6 @@ Command register_info(CLI::App& root);
 Command register_simulate(CLI::App& root);
 Command register_inject(CLI::App& root);
 Command register_allan(CLI::App& root);
+Command register_analyze(CLI::App& root);
 
 }  // namespace foglab::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       foglab::cli::register_simulate(app),
       foglab::cli::register_inject(app),
       foglab::cli::register_allan(app),
+      foglab::cli::register_analyze(app),
   };
   if (argc > 1 && argv[1][0] != '-') {
     const std::string name = argv[1];

@@ -16,6 +16,7 @@
 #include "foglab/loop/lock_detector.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "foglab/loop/sample_engine.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -28,30 +29,10 @@ struct SimulateOptions {
   std::string out;
 };
 
-int run_simulate(const SimulateOptions& o) {
-  if (o.engine == "sample") {
-    throw InputError("--engine sample: the sample engine is not built yet; use --engine phase");
-  }
-  const GyroConfig config = load_gyro(o.common);
-  const DerivedQuantities d = derive(config);
-  const double applied = parse_rate_arg(o.rate, "--rate", d);
-  const double duration = parse_duration_s(o.duration, "--duration");
-  if (!(duration > 0.0) || duration > 1e7) throw InputError("--duration: must lie in (0, 1e7] s");
-  const double input = applied + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
-  if (std::abs(input) * d.sagnac_scale_s >= kPi) {
-    throw InputError(fmt::format("--rate: {} is outside the gyro's unambiguous range +-{:.6g} deg/s", o.rate,
-                                 d.max_rate_deg_per_s));
-  }
-  const auto steps = static_cast<std::int64_t>(std::llround(duration / d.tau_s));
-  if (steps < 1) throw InputError("--duration: shorter than one transit time");
-
-  std::unique_ptr<TraceWriter> trace;
-  if (!o.out.empty()) {
-    trace = make_trace_writer(o.out, {{"time_s"}, {"rate_deg_per_h"}, {"applied_deg_per_h"}, {"ramp_phase_rad"},
-                                      {"resets", true}});
-  }
-
-  PhaseEngine engine(config, std::make_shared<ConstantRate>(applied));
+// Runs either engine (PhaseEngine, SampleEngine: the same interface) for `steps` transit times, writing the trace;
+// returns whether it was locked over the last half.
+template <class Engine>
+bool run_engine(Engine& engine, std::int64_t steps, TraceWriter* trace) {
   LockDetector lock;
   const std::int64_t outputs = steps / engine.steps_per_output();
   const std::int64_t half = steps / 2;
@@ -76,9 +57,45 @@ int run_simulate(const SimulateOptions& o) {
   }
   engine.advance(steps - engine.steps());
   if (trace) trace->close();
+  return lock.locked(engine.unwrapped_ramp_rad(), engine.total_resets());
+}
 
-  const double mean_rate = -engine.unwrapped_ramp_rad() / (static_cast<double>(steps) * d.sagnac_scale_s);
-  const bool locked = lock.locked(engine.unwrapped_ramp_rad(), engine.total_resets());
+int run_simulate(const SimulateOptions& o) {
+  const GyroConfig config = load_gyro(o.common);
+  const DerivedQuantities d = derive(config);
+  const double applied = parse_rate_arg(o.rate, "--rate", d);
+  const double duration = parse_duration_s(o.duration, "--duration");
+  if (!(duration > 0.0) || duration > 1e7) throw InputError("--duration: must lie in (0, 1e7] s");
+  const double input = applied + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+  if (std::abs(input) * d.sagnac_scale_s >= kPi) {
+    throw InputError(fmt::format("--rate: {} is outside the gyro's unambiguous range +-{:.6g} deg/s", o.rate,
+                                 d.max_rate_deg_per_s));
+  }
+  const auto steps = static_cast<std::int64_t>(std::llround(duration / d.tau_s));
+  if (steps < 1) throw InputError("--duration: shorter than one transit time");
+
+  std::unique_ptr<TraceWriter> trace;
+  if (!o.out.empty()) {
+    trace = make_trace_writer(o.out, {{"time_s"}, {"rate_deg_per_h"}, {"applied_deg_per_h"}, {"ramp_phase_rad"},
+                                      {"resets", true}});
+  }
+
+  double unwrapped_ramp_rad = 0.0;
+  std::int64_t resets = 0;
+  bool locked = false;
+  if (o.engine == "sample") {
+    SampleEngine engine(config, std::make_shared<ConstantRate>(applied));
+    locked = run_engine(engine, steps, trace.get());
+    unwrapped_ramp_rad = engine.unwrapped_ramp_rad();
+    resets = engine.total_resets();
+  } else {
+    PhaseEngine engine(config, std::make_shared<ConstantRate>(applied));
+    locked = run_engine(engine, steps, trace.get());
+    unwrapped_ramp_rad = engine.unwrapped_ramp_rad();
+    resets = engine.total_resets();
+  }
+
+  const double mean_rate = -unwrapped_ramp_rad / (static_cast<double>(steps) * d.sagnac_scale_s);
   const double theory = measured_phase_rad(config, input * d.sagnac_scale_s) / d.sagnac_scale_s;
 
   nlohmann::ordered_json j;
@@ -89,9 +106,10 @@ int run_simulate(const SimulateOptions& o) {
   j["theory_rate_deg_per_h"] = rad_per_s_to_deg_per_h(theory);
   j["duration_s"] = static_cast<double>(steps) * d.tau_s;
   j["steps"] = steps;
-  j["resets"] = engine.total_resets();
+  j["resets"] = resets;
   j["locked"] = locked;
   j["seed"] = config.noise.seed;
+  if (o.engine == "sample") j["crosstalk_source"] = std::string(enum_to_name(config.crosstalk.source));
   if (!o.out.empty()) j["out"] = o.out;
   if (o.common.json) {
     print_json(j);
@@ -104,7 +122,7 @@ int run_simulate(const SimulateOptions& o) {
         "  ramp resets                    {:>14}\n"
         "  locked (last half of the run)  {:>14}\n",
         config.name, o.engine, j["duration_s"].get<double>(), steps, j["input_rate_deg_per_h"].get<double>(),
-        j["mean_rate_deg_per_h"].get<double>(), j["theory_rate_deg_per_h"].get<double>(), engine.total_resets(),
+        j["mean_rate_deg_per_h"].get<double>(), j["theory_rate_deg_per_h"].get<double>(), resets,
         locked ? "yes" : "no");
     if (!o.out.empty()) std::cout << "  trace written to " << o.out << "\n";
   }

@@ -87,6 +87,7 @@ struct CrosstalkParams {
   CrosstalkSource source = CrosstalkSource::kFeedback;
   double beta_per_v = 0.0;
   double gamma = 0.0;
+  double coupling_time_constant_s = 0.0;
 
   template <class V>
   void visit(V& v) {
@@ -98,6 +99,9 @@ struct CrosstalkParams {
     v("source", source, {.doc = "feedback (feedback DAC, before the adder) | drive (summed drive, after it)"});
     v("beta_per_v", beta_per_v, {.doc = "circuit: u_ADC += beta V^2", .unit = "1/V", .min = -10.0, .max = 10.0});
     v("gamma", gamma, {.doc = "circuit: u_ADC += gamma V", .min = -10.0, .max = 10.0});
+    v("coupling_time_constant_s", coupling_time_constant_s,
+      {.doc = "circuit: first-order coupling filter h of V and V^2 (0 = direct)", .unit = "s", .min = 0.0,
+       .max = 1e-3});
   }
 };
 
@@ -150,6 +154,19 @@ struct SampleParams {
   DacWrap dac_wrap = DacWrap::kRamp;
   Modulation modulation = Modulation::kSquare;
   bool gain_loop = true;
+  double gain_loop_gain_per_reset = 0.05;
+  double gain_loop_time_constant_s = 0.1;
+  double proportional_gain = 0.0;
+  double dac_settling_time_constant_s = 0.0;
+  double dac_glitch_v_s = 0.0;
+  double front_end_highpass_hz = 0.0;
+  double front_end_lowpass_hz = 0.0;
+  double detector_power_w = 0.0;
+  double responsivity_a_per_w = 0.9;
+  double spectral_width_nm = 10.0;
+  double transimpedance_ohm = 20e3;
+  double amplifier_noise_a_per_sqrt_hz = 2e-12;
+  double temperature_k = 300.0;
 
   template <class V>
   void visit(V& v) {
@@ -165,6 +182,36 @@ struct SampleParams {
     v("dac_wrap", dac_wrap, {.doc = "ramp: modulation added after the ramp wraps | total: they wrap together"});
     v("modulation", modulation, {.doc = "square | four-state | random-walk"});
     v("gain_loop", gain_loop, {.doc = "the second (2 pi / Vpi) loop"});
+    v("gain_loop_gain_per_reset", gain_loop_gain_per_reset,
+      {.doc = "gain loop, square / random-walk: fraction of the 2 pi error trimmed per reset slot", .min = 0.0,
+       .max = 1.0, .min_open = true});
+    v("gain_loop_time_constant_s", gain_loop_time_constant_s,
+      {.doc = "gain loop, four-state: time constant of the continuous trim", .unit = "s", .min = 1e-6, .max = 1e4});
+    v("proportional_gain", proportional_gain,
+      {.doc = "first loop PI: feedback step = rate register - Kp d (0 = integrator only)", .min = 0.0, .max = 1.0});
+    v("dac_settling_time_constant_s", dac_settling_time_constant_s,
+      {.doc = "feedback DAC first-order settling (0 = ideal step)", .unit = "s", .min = 0.0, .max = 1e-3});
+    v("dac_glitch_v_s", dac_glitch_v_s,
+      {.doc = "feedback DAC glitch impulse of a full major carry, shared per toggled bit by weight", .unit = "V s",
+       .min = -1e-6, .max = 1e-6});
+    v("front_end_highpass_hz", front_end_highpass_hz,
+      {.doc = "AC coupling corner (0 = DC coupled); AC-coupled input sits at ADC mid-scale", .unit = "Hz",
+       .min = 0.0, .max = 1e9});
+    v("front_end_lowpass_hz", front_end_lowpass_hz,
+      {.doc = "anti-alias first-order low-pass corner (0 = none)", .unit = "Hz", .min = 0.0, .max = 1e10});
+    v("detector_power_w", detector_power_w,
+      {.doc = "physics noise: optical power at the detector at the bias point (0 = off)", .unit = "W", .min = 0.0,
+       .max = 1.0});
+    v("responsivity_a_per_w", responsivity_a_per_w,
+      {.doc = "physics noise: detector responsivity", .unit = "A/W", .min = 0.01, .max = 2.0});
+    v("spectral_width_nm", spectral_width_nm,
+      {.doc = "physics noise: source spectral width (RIN = 1 / Delta nu)", .unit = "nm", .min = 0.01, .max = 200.0});
+    v("transimpedance_ohm", transimpedance_ohm,
+      {.doc = "physics noise: transimpedance R_f (thermal 4 k_B T / R_f)", .unit = "ohm", .min = 1.0, .max = 1e9});
+    v("amplifier_noise_a_per_sqrt_hz", amplifier_noise_a_per_sqrt_hz,
+      {.doc = "physics noise: amplifier input current noise i_n", .unit = "A/sqrt(Hz)", .min = 0.0, .max = 1e-6});
+    v("temperature_k", temperature_k, {.doc = "physics noise: temperature of R_f", .unit = "K", .min = 1.0,
+                                       .max = 500.0});
   }
 };
 

@@ -1,0 +1,433 @@
+#include "foglab/analysis/swept_lock_fit.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+
+namespace foglab {
+namespace {
+
+struct Range {
+  double lo, hi;  // u stays in [lo, hi) (bipolar: (lo, hi))
+};
+
+Range range_of(LockArchitecture arch, double h) {
+  switch (arch) {
+    case LockArchitecture::kBipolar: return {-h, h};
+    case LockArchitecture::kCentered: return {-0.5 * h, 0.5 * h};
+    case LockArchitecture::kWrap: return {0.0, h};
+  }
+  return {-h, h};
+}
+
+// u after a reset at the boundary `at_hi` of the range.
+double after_reset(LockArchitecture arch, double h, bool at_hi) {
+  const Range r = range_of(arch, h);
+  if (arch == LockArchitecture::kBipolar) return 0.0;
+  return at_hi ? r.lo : r.hi - 1e-12 * h;
+}
+
+double wrap_into(LockArchitecture arch, double h, double u) {
+  const Range r = range_of(arch, h);
+  if (u >= r.lo && u < r.hi) return u;
+  const double span = r.hi - r.lo;
+  double v = std::fmod(u - r.lo, span);
+  if (v < 0.0) v += span;
+  return r.lo + v;
+}
+
+// Integrates one linear piece of applied rate, Omega_in(s) = al + c s for s in [0, len), returning the change of u
+// without resets.
+double integrate_piece(LockArchitecture arch, double h, double T, double al, double c, double len, double& u) {
+  const Range r = range_of(arch, h);
+  auto exact = [&](double u0, double s, double a0) {
+    return -(a0 + c * s) + c * T + (u0 + a0 - c * T) * std::exp(-s / T);
+  };
+  double unwrapped = 0.0;
+  double done = 0.0;
+  int guard = 0;
+  while (done < len && guard++ < 1000000) {
+    const double a0 = al + c * done;
+    const double speed = std::abs(a0 + u) / T + std::abs(c) * 0.0;
+    // Steps short enough that u moves by at most h/16 (resets are then caught one at a time).
+    double step = len - done;
+    if (speed > 0.0) step = std::min(step, std::max(0.0625 * h / speed, len * 1e-6));
+    double next = exact(u, step, a0);
+    const bool over = arch == LockArchitecture::kBipolar ? next >= r.hi : next >= r.hi;
+    const bool under = arch == LockArchitecture::kBipolar ? next <= r.lo : next < r.lo;
+    if (over || under) {
+      const double boundary = over ? r.hi : r.lo;
+      double lo = 0.0, hi = step;  // bisection for the crossing time
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const double v = exact(u, mid, a0);
+        if ((over && v >= boundary) || (under && v <= boundary)) hi = mid;
+        else lo = mid;
+      }
+      unwrapped += boundary - u;
+      u = after_reset(arch, h, over);
+      done += hi;
+      continue;
+    }
+    unwrapped += next - u;
+    u = next;
+    done += step;
+  }
+  return unwrapped;
+}
+
+constexpr int kParams = 5;
+using Vec = Eigen::Matrix<double, kParams, 1>;
+using Mat = Eigen::Matrix<double, kParams, kParams>;
+
+// The fit's coordinates: log h, log T, and t_r = lo + (hi - lo) (1/2 + atan(theta) / pi) inside its sample.
+struct Coordinates {
+  double lo = 0.0, hi = 1.0;
+  Vec pack(const SweptLockParams& p) const {
+    Vec v;
+    const double f = std::clamp((p.start_time_s - lo) / (hi - lo), 1e-6, 1.0 - 1e-6);
+    v << p.bias, p.scale_error, std::log(p.span), std::log(p.time_constant_s), std::tan(kPi * (f - 0.5));
+    return v;
+  }
+  SweptLockParams unpack(const Vec& v) const {
+    return {v(0), v(1), std::exp(v(2)), std::exp(v(3)), lo + (hi - lo) * (0.5 + std::atan(v(4)) / kPi)};
+  }
+  double dt_dtheta(const Vec& v) const { return (hi - lo) / (kPi * (1.0 + v(4) * v(4))); }
+};
+
+}  // namespace
+
+std::pair<double, double> static_band(const SweptLockParams& p, LockArchitecture arch) {
+  switch (arch) {
+    case LockArchitecture::kBipolar: return {-p.span - p.bias, p.span - p.bias};
+    case LockArchitecture::kCentered: return {-0.5 * p.span - p.bias, 0.5 * p.span - p.bias};
+    case LockArchitecture::kWrap: return {-p.span - p.bias, -p.bias};
+  }
+  return {0.0, 0.0};
+}
+
+namespace {
+
+// The boundaries of sample i's period: midpoints to its neighbours (half the neighbouring interval at the ends).
+double left_edge(std::span<const double> t, std::size_t i) {
+  return i == 0 ? t[0] - 0.5 * (t[1] - t[0]) : 0.5 * (t[i] + t[i - 1]);
+}
+double right_edge(std::span<const double> t, std::size_t i) {
+  const std::size_t n = t.size();
+  return i + 1 == n ? t[n - 1] + 0.5 * (t[n - 1] - t[n - 2]) : 0.5 * (t[i] + t[i + 1]);
+}
+
+// Applied rate piecewise linear through the samples, extended with the end slopes: the piece [t_j, t_{j+1}] that
+// holds time x (j clamped to the ends).
+std::size_t piece_of(std::span<const double> t, double x) {
+  const auto it = std::upper_bound(t.begin(), t.end(), x);
+  const auto j = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - t.begin()) - 1));
+  return std::min(j, t.size() - 2);
+}
+
+// Integrates u from time x0 to x1 through the pieces of applied rate; returns the change of u without resets.
+double integrate_span(LockArchitecture arch, const SweptLockParams& p, std::span<const double> t,
+                      std::span<const double> a, double x0, double x1, double& u) {
+  double du = 0.0;
+  double x = x0;
+  while (x < x1) {
+    const std::size_t j = piece_of(t, x);
+    const double c = (a[j + 1] - a[j]) / (t[j + 1] - t[j]);
+    const double end = (j + 2 < t.size() && t[j + 1] > x) ? std::min(x1, t[j + 1]) : x1;
+    const double al = a[j] + c * (x - t[j]) + p.bias;
+    du += integrate_piece(arch, p.span, p.time_constant_s, al, c, end - x, u);
+    x = end;
+  }
+  return du;
+}
+
+}  // namespace
+
+SweepStart find_sweep_start(std::span<const double> y, std::size_t lock_first, double span, double sweep_sign,
+                            int wanted) {
+  SweepStart s;
+  int resets = 0;
+  for (std::size_t i = std::min(lock_first, y.size() - 1); i >= 1; --i) {
+    // Sweeping up, the loop enters lock from below: u rises to its upper end and drops, so the output drops.
+    if (-sweep_sign * (y[i] - y[i - 1]) > 0.5 * span && ++resets == wanted) {
+      s.first_sample = i + 1;
+      s.after_reset = true;
+      s.at_upper = sweep_sign > 0.0;
+      return s;
+    }
+  }
+  if (resets > 0) {  // fewer than three: the earliest
+    for (std::size_t i = std::min(lock_first, y.size() - 1), seen = 0; i >= 1; --i) {
+      if (-sweep_sign * (y[i] - y[i - 1]) > 0.5 * span && static_cast<int>(++seen) == resets) {
+        s.first_sample = i + 1;
+        s.after_reset = true;
+        s.at_upper = sweep_sign > 0.0;
+        return s;
+      }
+    }
+  }
+  s.first_sample = lock_first;
+  return s;
+}
+
+std::size_t find_sweep_end(std::span<const double> y, std::size_t lock_last, double span, double sweep_sign) {
+  int resets = 0;
+  for (std::size_t i = lock_last + 1; i < y.size(); ++i) {
+    if (sweep_sign * (y[i] - y[i - 1]) > 0.5 * span && ++resets == 3) return i + 1;
+  }
+  return y.size();
+}
+
+std::optional<SteadyState> steady_state(double w, double h, double T, LockArchitecture arch) {
+  const double aw = std::abs(w);
+  double ratio = 0.0;  // P / T
+  switch (arch) {
+    case LockArchitecture::kBipolar:
+      if (aw <= h) return std::nullopt;
+      ratio = std::log(aw / (aw - h));
+      break;
+    case LockArchitecture::kCentered:
+      if (aw <= 0.5 * h) return std::nullopt;
+      ratio = std::log((aw + 0.5 * h) / (aw - 0.5 * h));
+      break;
+    case LockArchitecture::kWrap:
+      if (w > 0.0) ratio = std::log((w + h) / w);
+      else if (w < -h) ratio = std::log(aw / (aw - h));
+      else return std::nullopt;
+      break;
+  }
+  if (!(ratio > 0.0) || !std::isfinite(ratio)) return std::nullopt;
+  return SteadyState{(w > 0.0 ? 1.0 : -1.0) * h / ratio, T * ratio};
+}
+
+std::vector<double> swept_lock_model(const SweptLockParams& p, LockArchitecture arch, std::span<const double> t,
+                                     std::span<const double> a, const SweepStart& start) {
+  FOGLAB_CHECK(t.size() == a.size() && t.size() >= 2, "model needs two samples");
+  FOGLAB_CHECK(p.span > 0.0 && p.time_constant_s > 0.0, "positive span and time constant");
+  FOGLAB_CHECK(start.first_sample < t.size(), "start inside the record");
+  const std::size_t n = t.size();
+  const std::size_t i0 = start.first_sample;
+  double x = left_edge(t, i0);
+  double u = 0.0;
+  if (start.after_reset && i0 >= 1) {
+    const double tr = std::clamp(p.start_time_s, left_edge(t, i0 - 1), x);  // the fit keeps it inside
+    u = after_reset(arch, p.span, start.at_upper);
+    integrate_span(arch, p, t, a, tr, x, u);
+  } else {
+    const std::size_t j = piece_of(t, x);
+    const double c = (a[j + 1] - a[j]) / (t[j + 1] - t[j]);
+    u = wrap_into(arch, p.span, -(a[j] + c * (x - t[j]) + p.bias) + c * p.time_constant_s);
+  }
+  std::vector<double> out(n - i0);
+  for (std::size_t i = i0; i < n; ++i) {
+    const double x1 = right_edge(t, i);
+    const double du = integrate_span(arch, p, t, a, x, x1, u);
+    out[i - i0] = -(1.0 + p.scale_error) * p.time_constant_s * du / (x1 - x);
+    x = x1;
+  }
+  return out;
+}
+
+SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a, std::span<const double> y,
+                            LockArchitecture arch, const SweptLockParams& guess, const SweepStart& start,
+                            std::size_t end, std::size_t block) {
+  FOGLAB_CHECK(t.size() == a.size() && a.size() == y.size(), "columns of equal length");
+  FOGLAB_CHECK(start.first_sample + 10 <= end && end <= y.size(), "fit needs 10 samples");
+  FOGLAB_CHECK(block >= 1, "block >= 1");
+  // Far blocks: outside the window, whole blocks only.
+  struct Far {
+    double applied, output, duration;
+  };
+  std::vector<Far> far;
+  auto add_blocks = [&](std::size_t from, std::size_t to) {
+    for (std::size_t b = from; b + block <= to; b += block) {
+      double sa = 0.0, sy = 0.0;
+      for (std::size_t i = b; i < b + block; ++i) {
+        sa += a[i];
+        sy += y[i];
+      }
+      const double nb = static_cast<double>(block);
+      far.push_back({sa / nb, sy / nb, right_edge(t, b + block - 1) - left_edge(t, b)});
+    }
+  };
+  add_blocks(0, start.first_sample > 0 ? start.first_sample - 1 : 0);
+  add_blocks(end, y.size());
+  FOGLAB_CHECK(guess.span > 0.0 && guess.time_constant_s > 0.0, "positive guesses");
+  SweptLockParams first = guess;
+  Coordinates coords;
+  if (start.after_reset) {
+    coords.lo = left_edge(t, start.first_sample - 1);
+    coords.hi = left_edge(t, start.first_sample);
+  }
+  first.start_time_s = 0.5 * (coords.lo + coords.hi);
+  auto unpack = [&](const Vec& v) { return coords.unpack(v); };
+  auto pack = [&](const SweptLockParams& p) { return coords.pack(p); };
+  const std::size_t i0 = start.first_sample;
+  const auto total = static_cast<Eigen::Index>(end - i0);
+  Eigen::Index n = std::min<Eigen::Index>(total, std::max<Eigen::Index>(10, total / 8));
+  double sample_sigma = 1.0;  // the window's residual rms, once known: the unit of every residual
+  bool use_far = false;
+  std::size_t far_used = 0;
+  double window_eps = guess.scale_error;
+  double far_sigma = 0.0;  // once known: the far blocks' residual rms
+  auto residuals = [&](const Vec& v, Eigen::VectorXd& res) {
+    const SweptLockParams p = unpack(v);
+    const auto m = swept_lock_model(p, arch, t.first(i0 + static_cast<std::size_t>(n) + 1 <= t.size()
+                                                          ? i0 + static_cast<std::size_t>(n) + 1 : t.size()),
+                                    a.first(std::min(a.size(), i0 + static_cast<std::size_t>(n) + 1)), start);
+    const auto nf = static_cast<Eigen::Index>(use_far ? far.size() : 0);
+    res.setZero(n + nf);
+    // The model carries (1 + eps); the window is held at the eps of the stage's start (see below).
+    const double window_scale = (1.0 + window_eps) / (1.0 + p.scale_error);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      res(i) = (y[i0 + static_cast<std::size_t>(i)] - window_scale * m[static_cast<std::size_t>(i)]) / sample_sigma;
+    }
+    far_used = 0;
+    for (Eigen::Index k = 0; k < nf; ++k) {
+      const Far& f = far[static_cast<std::size_t>(k)];
+      const auto ss = steady_state(f.applied + p.bias, p.span, p.time_constant_s, arch);
+      if (!ss || ss->period_s * 10.0 > f.duration) continue;
+      const double sigma = far_sigma > 0.0 ? far_sigma
+                                           : std::max(p.span * ss->period_s / f.duration,
+                                                      sample_sigma / std::sqrt(static_cast<double>(block)));
+      res(n + k) = (f.output - (1.0 + p.scale_error) * ss->output) / sigma;
+      ++far_used;
+    }
+    return res.squaredNorm();
+  };
+  Vec v = pack(first);
+  Eigen::VectorXd res;
+  double cost = residuals(v, res);
+  const std::array<double, kParams> steps{1e-4 * guess.span, 1e-6, 1e-5, 1e-5, 1e-3};
+  Eigen::MatrixXd jac;
+  double lambda = 1e-3;
+  SweptLockFit fit;
+  fit.start = start;
+  // Continuation: the sawtooth after the exit is a long oscillation whose phase the parameters move, so the cost
+  // has many minima far from the lock. Fit the first eighth of the samples (entry and lock), then double the window.
+  int far_passes = 0;
+  for (;;) {
+  window_eps = v(1);
+  cost = residuals(v, res);
+  jac.resize(res.size(), kParams);
+  fit.converged = false;
+  for (int iter = 0; iter < 60; ++iter) {
+    ++fit.iterations;
+    for (int j = 0; j < kParams; ++j) {
+      Vec vp = v, vm = v;
+      vp(j) += steps[static_cast<std::size_t>(j)];
+      vm(j) -= steps[static_cast<std::size_t>(j)];
+      Eigen::VectorXd rp, rm;
+      residuals(vp, rp);
+      residuals(vm, rm);
+      jac.col(j) = -(rp - rm) / (2.0 * steps[static_cast<std::size_t>(j)]);  // d model / d v
+    }
+    // eps is measured by the far blocks only: in the window it would absorb the sawtooth's phase error after the
+    // exit (the window's rows of d/d eps are dropped; the window's residuals still use the current eps).
+    jac.col(1).head(n).setZero();
+    if (!start.after_reset) jac.col(4).setZero();
+    const Mat jtj = jac.transpose() * jac;
+    const Vec jtr = jac.transpose() * res;
+    bool accepted = false;
+    for (int tries = 0; tries < 12; ++tries) {
+      Mat damped = jtj;
+      for (int j = 0; j < kParams; ++j) damped(j, j) = damped(j, j) > 0.0 ? damped(j, j) * (1.0 + lambda) : 1.0;
+      const Vec delta = damped.ldlt().solve(jtr);
+      const Vec trial = v + delta;
+      Eigen::VectorXd rt;
+      const double ct = residuals(trial, rt);
+      if (std::isfinite(ct) && ct < cost) {
+        const double gain = cost - ct;
+        v = trial;
+        res = rt;
+        cost = ct;
+        lambda = std::max(lambda / 3.0, 1e-9);
+        accepted = true;
+        if (gain < 1e-10 * cost + 1e-300) fit.converged = true;
+        break;
+      }
+      lambda *= 4.0;
+    }
+    if (!accepted) {
+      fit.converged = true;  // no downhill step left: a minimum
+      break;
+    }
+    if (fit.converged) break;
+  }
+  if (n == total && use_far) {
+    // Second far pass: weight the far blocks by their own scatter instead of the partial-period bound.
+    if (far_passes++ > 0 || far_used < 3) break;
+    double sum = 0.0;
+    const SweptLockParams p = unpack(v);
+    for (const Far& f : far) {
+      const auto ss = steady_state(f.applied + p.bias, p.span, p.time_constant_s, arch);
+      if (!ss || ss->period_s * 10.0 > f.duration) continue;
+      const double d = f.output - (1.0 + p.scale_error) * ss->output;
+      sum += d * d;
+    }
+    far_sigma = std::max(std::sqrt(sum / static_cast<double>(far_used)), 1e-12 * guess.span);
+    continue;
+  }
+  if (n == total) {
+    // The window alone is fitted: its residual rms is the sample noise (model error included); add the far blocks.
+    sample_sigma = std::max(std::sqrt(cost / static_cast<double>(n)) * sample_sigma, 1e-12 * guess.span);
+    use_far = true;
+  }
+  n = std::min(total, 2 * n);
+  }
+  fit.samples_fitted = static_cast<std::size_t>(n);
+  fit.end = end;
+  fit.far_blocks = far_used;
+
+  fit.value = unpack(v);
+  const double points = static_cast<double>(n) + static_cast<double>(far_used);
+  const double dof = points - kParams;
+  const double s2 = dof > 0.0 ? cost / dof : 0.0;
+  {
+    Eigen::VectorXd r;
+    use_far = false;
+    fit.residual_rms = std::sqrt(residuals(v, r) / static_cast<double>(n)) * sample_sigma;
+    use_far = true;
+  }
+  const Mat jtj = jac.transpose() * jac;
+  const Mat cov = jtj.completeOrthogonalDecomposition().pseudoInverse() * s2;
+  // Back to (bias, eps, h, T, u0): d h = h d log h, d T = T d log T.
+  Eigen::Matrix<double, kParams, 1> d;
+  d << 1.0, 1.0, fit.value.span, fit.value.time_constant_s, coords.dt_dtheta(v);
+  const Mat c = d.asDiagonal() * cov * d.asDiagonal();
+  fit.sigma = {std::sqrt(c(0, 0)), std::sqrt(c(1, 1)), std::sqrt(c(2, 2)), std::sqrt(c(3, 3)), std::sqrt(c(4, 4))};
+  const auto [lo, hi] = static_band(fit.value, arch);
+  fit.lower = lo;
+  fit.upper = hi;
+  // lower/upper = (-1 or +1 or 0) * f h - bias, f = 1 (bipolar, wrap lower), 1/2 (centered).
+  auto band_sigma = [&](double fh) { return std::sqrt(std::max(0.0, fh * fh * c(2, 2) + c(0, 0) - 2.0 * fh * c(0, 2))); };
+  switch (arch) {
+    case LockArchitecture::kBipolar:
+      fit.lower_sigma = std::sqrt(std::max(0.0, c(2, 2) + c(0, 0) + 2.0 * c(0, 2)));
+      fit.upper_sigma = band_sigma(1.0);
+      fit.half_width = fit.value.span;
+      fit.half_width_sigma = fit.sigma.span;
+      break;
+    case LockArchitecture::kCentered:
+      fit.lower_sigma = std::sqrt(std::max(0.0, 0.25 * c(2, 2) + c(0, 0) + c(0, 2)));
+      fit.upper_sigma = band_sigma(0.5);
+      fit.half_width = 0.5 * fit.value.span;
+      fit.half_width_sigma = 0.5 * fit.sigma.span;
+      break;
+    case LockArchitecture::kWrap:
+      fit.lower_sigma = std::sqrt(std::max(0.0, c(2, 2) + c(0, 0) + 2.0 * c(0, 2)));
+      fit.upper_sigma = fit.sigma.bias;
+      fit.half_width = 0.5 * fit.value.span;
+      fit.half_width_sigma = 0.5 * fit.sigma.span;
+      break;
+  }
+  return fit;
+}
+
+}  // namespace foglab
