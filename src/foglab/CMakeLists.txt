@@ -2,9 +2,11 @@
 foglab_add_layer(core SOURCES core/error.cpp core/quantity.cpp DEPS Boost::headers)
 foglab_add_layer(config SOURCES config/load_config.cpp config/crosstalk_table_csv.cpp config/derived.cpp
                  DEPS foglab::core tomlplusplus::tomlplusplus)
-foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp DEPS foglab::config)
+foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp plant/detector_noise.cpp
+                 DEPS foglab::config)
 foglab_add_layer(stimulus DEPS foglab::core)
-foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp
+foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp loop/sample_engine.cpp
+                 loop/characterize.cpp
                  DEPS foglab::plant foglab::stimulus)
 foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/line_source.cpp io/log_reader.cpp io/delimited_log_reader.cpp io/json_lines_log_reader.cpp
@@ -14,7 +16,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
-foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/inject_command.cpp
+foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp
                  cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp
                  DEPS foglab::loop foglab::io foglab::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
