@@ -4,7 +4,7 @@ foglab_add_layer(config SOURCES config/load_config.cpp config/crosstalk_table_cs
                  DEPS foglab::core tomlplusplus::tomlplusplus)
 foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp plant/detector_noise.cpp
                  DEPS foglab::config)
-foglab_add_layer(stimulus DEPS foglab::core)
+foglab_add_layer(stimulus SOURCES stimulus/rate_profile.cpp DEPS foglab::core)
 foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp loop/sample_engine.cpp
                  loop/characterize.cpp
                  DEPS foglab::plant foglab::stimulus)
@@ -16,9 +16,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
-foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp
+foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/swept_fit.cpp
+                 procedures/zero_output.cpp procedures/deadband_procedure.cpp
+                 DEPS foglab::loop foglab::io Eigen3::Eigen)
+foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
                  cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp
-                 DEPS foglab::loop foglab::io foglab::analysis CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+                 DEPS foglab::loop foglab::io foglab::analysis foglab::procedures CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(foglab cli/main.cpp)
 target_link_libraries(foglab PRIVATE foglab::cli_lib)

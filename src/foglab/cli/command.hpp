@@ -17,6 +17,8 @@ struct Command {
 Command register_info(CLI::App& root);
 Command register_simulate(CLI::App& root);
 Command register_inject(CLI::App& root);
+Command register_characterize(CLI::App& root);
+Command register_deadband(CLI::App& root);
 Command register_allan(CLI::App& root);
 Command register_analyze(CLI::App& root);
 

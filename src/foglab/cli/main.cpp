@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
       foglab::cli::register_info(app),
       foglab::cli::register_simulate(app),
       foglab::cli::register_inject(app),
+      foglab::cli::register_characterize(app),
+      foglab::cli::register_deadband(app),
       foglab::cli::register_allan(app),
       foglab::cli::register_analyze(app),
   };

@@ -215,6 +215,30 @@ struct SampleParams {
   }
 };
 
+// The simulated-rate injector (the seed paper's generator board, PHYSICS.md section 8) and the adder (eq. 9) that
+// sums its DAC into the Y-waveguide drive. Its DAC has the gyro's ramp_bits. The injected phase step per tau is
+// step LSB g with g = (1 + gain_error)(1 + adder_mismatch): its 2 pi wrap is exactly 2 pi only for g = 1.
+struct InjectorParams {
+  static constexpr std::string_view kSection = "injector";
+  double gain_error = 0.0;
+  double adder_mismatch = 0.0;
+  bool track_vpi = true;
+  double crosstalk_k = 0.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("gain_error", gain_error, {.doc = "relative error of the injector DAC's 2 pi full scale", .min = -0.5,
+                                 .max = 0.5});
+    v("adder_mismatch", adder_mismatch,
+      {.doc = "relative gain of the adder's injector input against its feedback input, less 1", .min = -0.5,
+       .max = 0.5});
+    v("track_vpi", track_vpi, {.doc = "the injector's full scale follows the gyro's gain (2 pi) loop"});
+    v("crosstalk_k", crosstalk_k,
+      {.doc = "crosstalk of the injector's own DAC: e += k_inj R_inj", .unit = "rad/rad", .min = -0.05,
+       .max = 0.05});
+  }
+};
+
 // A crosstalk table as loaded from its CSV: e(R) sampled over one ramp period [0, 2 pi), sorted by phase.
 struct CrosstalkTableData {
   std::vector<double> ramp_phase_rad;
@@ -230,6 +254,7 @@ struct GyroConfig {
   SiteParams site;
   MountParams mount;
   SampleParams sample;
+  InjectorParams injector;
 
   std::string source_file;          // the TOML file it came from ("" when built in code)
   CrosstalkTableData table_data;    // loaded when crosstalk.model == table
@@ -244,6 +269,7 @@ struct GyroConfig {
     f(site);
     f(mount);
     f(sample);
+    f(injector);
   }
 };
 

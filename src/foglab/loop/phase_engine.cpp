@@ -29,7 +29,10 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
       ramp_(make_ramp(config)),
       dac_({config.loop.ramp_bits}),
       integrator_({config.loop.gain}),
-      crosstalk_(std::make_shared<const CrosstalkCodeTable>(config)),
+      crosstalk_(std::make_shared<const CrosstalkCodeTable>(
+          config, options.injected_rate != nullptr && config.crosstalk.source == CrosstalkSource::kDrive)),
+      injected_(options.injected_rate),
+      injector_dac_(config.loop.ramp_bits),
       rate_buffer_(kBlock),
       drive_buffer_(kBlock),
       noise_buffer_(kBlock) {
@@ -45,6 +48,12 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
   const double arw_rad_per_sqrt_s = deg_per_sqrt_h_to_rad_per_sqrt_s(config.noise.arw_deg_per_sqrt_h);
   noise_sigma_units_ = arw_rad_per_sqrt_s * derived_.sagnac_scale_s / std::sqrt(derived_.tau_s) * kUnitsPerRad;
   std::visit([&](auto& r) { dac_.reset(r.code()); }, ramp_);
+  if (injected_) {
+    const double g = (1.0 + config.injector.gain_error) * (1.0 + config.injector.adder_mismatch);
+    injector_lsb_units_ = std::llrint(g * static_cast<double>(std::int64_t{1} << (kPhaseBits - config.loop.ramp_bits)));
+    injector_crosstalk_q_ = std::llrint(config.injector.crosstalk_k * 0x1.0p32);
+    drive_crosstalk_ = config.crosstalk.source == CrosstalkSource::kDrive;
+  }
 }
 
 double PhaseEngine::ramp_phase_rad() const {
@@ -56,12 +65,19 @@ double PhaseEngine::unwrapped_ramp_rad() const {
   return units_to_phase(static_cast<int128>(r) + static_cast<int128>(net_resets_) * kTwoPiUnits);
 }
 
-template <bool kCrosstalk, bool kBuffered, class R>
+template <bool kCrosstalk, bool kBuffered, bool kInject, class R>
 void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   // Local copies keep the loop state in registers.
   R ramp = ramp_state;
   DacStep dac = dac_;
   RateIntegrator integrator = integrator_;
+  SigmaDeltaInjector injector = injector_;
+  InjectorDac injector_dac = injector_dac_;
+  const std::int64_t injector_lsb = injector_lsb_units_;
+  const std::int64_t injector_xt = injector_crosstalk_q_;
+  const bool drive_xt = drive_crosstalk_;
+  std::int64_t injector_phase = injector_phase_units_;
+  std::int64_t injected_steps = 0;
   const std::int64_t* table = kCrosstalk ? crosstalk_->units.data() + crosstalk_->offset : nullptr;
   const std::int64_t* drive = drive_buffer_.data();
   const std::int64_t base = affine_base_units_;
@@ -79,7 +95,19 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
       d += base + (slope_acc >> 32);
       slope_acc += slope_q;
     }
-    if constexpr (kCrosstalk) d += table[code];
+    std::int64_t xt_code = code;
+    if constexpr (kInject) {
+      const std::int64_t step = injector.step();
+      injected_steps += step;
+      const auto j = static_cast<std::int64_t>(injector_dac.step(step));
+      const std::int64_t phase = j * injector_lsb;
+      // The interferometer sees the drive difference modulo 2 pi: wrap into [-pi, pi).
+      d += ((phase - injector_phase + kPiUnits) & (kTwoPiUnits - 1)) - kPiUnits;
+      injector_phase = phase;
+      d += static_cast<std::int64_t>((static_cast<int128>(phase) * injector_xt) >> 32);
+      if (drive_xt) xt_code += j;
+    }
+    if constexpr (kCrosstalk) d += table[xt_code];
     const std::int64_t s = integrator.step(d);
     const std::int64_t jump = ramp.step(s);
     net += jump;
@@ -89,6 +117,12 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   ramp_state = ramp;
   dac_ = dac;
   integrator_ = integrator;
+  if constexpr (kInject) {
+    injector_ = injector;
+    injector_dac_ = injector_dac;
+    injector_phase_units_ = injector_phase;
+    period_injected_steps_ += injected_steps;
+  }
   period_sum_s_ += sum_s;
   period_resets_ += resets;
   period_net_resets_ += net;
@@ -126,14 +160,21 @@ void PhaseEngine::run(std::int64_t steps) {
       }
       period_sum_input_ += input_sum;
     }
+    if (injected_) {
+      double omega = 0.0;
+      injected_->sample(time_s() + 0.5 * dn * derived_.tau_s, 0.0, std::span<double>(&omega, 1));
+      injector_.set_rate_word(injector_rate_word(omega / derived_.lsb_rate_rad_per_s));
+    }
     std::visit(
         [&](auto& r) {
-          if (crosstalk_->active) {
-            if (affine) kernel<true, false>(r, n);
-            else kernel<true, true>(r, n);
+          const bool xt = crosstalk_->active;
+          const bool inj = injected_ != nullptr;
+          if (inj) {
+            if (xt) affine ? kernel<true, false, true>(r, n) : kernel<true, true, true>(r, n);
+            else affine ? kernel<false, false, true>(r, n) : kernel<false, true, true>(r, n);
           } else {
-            if (affine) kernel<false, false>(r, n);
-            else kernel<false, true>(r, n);
+            if (xt) affine ? kernel<true, false, false>(r, n) : kernel<true, true, false>(r, n);
+            else affine ? kernel<false, false, false>(r, n) : kernel<false, true, false>(r, n);
           }
         },
         ramp_);
@@ -155,6 +196,7 @@ OutputSample PhaseEngine::next_output() {
   out.time_s = (static_cast<double>(step_) - 0.5 * n) * derived_.tau_s;
   out.rate_rad_per_s = -units_to_phase(period_sum_s_) / (n * derived_.sagnac_scale_s);
   out.input_rad_per_s = period_sum_input_ / n;
+  out.injected_rad_per_s = static_cast<double>(period_injected_steps_) * derived_.lsb_rate_rad_per_s / n;
   out.ramp_phase_rad = ramp_phase_rad();
   out.resets = period_resets_;
   out.net_resets = period_net_resets_;
@@ -163,6 +205,7 @@ OutputSample PhaseEngine::next_output() {
   period_sum_input_ = 0.0;
   period_resets_ = 0;
   period_net_resets_ = 0;
+  period_injected_steps_ = 0;
   return out;
 }
 

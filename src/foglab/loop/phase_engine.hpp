@@ -1,8 +1,13 @@
 // The phase engine: the digital closed loop one transit time tau per step (PHYSICS.md section 3).
 //
 // State at step n: ramp register R_n, rate register s_n (the step that took R_{n-1} to R_n), DAC code c_n = Q(R_n).
-//   d_n     = phi_s(t_n) + Delta_n + e(c_n LSB) + w_n          demodulated error, register units
+//   d_n     = phi_s(t_n) + Delta_n + Delta^inj_n + e(c_n LSB) + w_n     demodulated error, register units
 //             Delta_n = LSB wrap(c_n - c_{n-1}): the DAC step the interferometer sees (a 2 pi reset is invisible)
+//             Delta^inj_n = the injector's DAC step through the adder (PHYSICS.md section 8; 0 without injector):
+//                       wrap_pi(g LSB (j_n - j_{n-1})), j its DAC code, g = (1 + gain_error)(1 + adder_mismatch);
+//                       its steps come from the SigmaDeltaInjector, its rate word set once per block from the
+//                       injected-rate profile. e is evaluated at c_n (source = "feedback") or at c_n + j_n
+//                       (source = "drive", the summed drive), plus the injector DAC's own crosstalk k_inj g j_n LSB.
 //             phi_s = K_s Omega(t_n), Omega the applied rate plus the earth-rate component of [site]/[mount]
 //             w_n   = white phase noise, sigma = N K_s / sqrt(tau) for an ARW N (rad/sqrt(s))
 //   s_{n+1} = s_n - K d_n                                       rate register (RateIntegrator)
@@ -29,6 +34,7 @@
 #include "foglab/loop/rate_integrator.hpp"
 #include "foglab/plant/crosstalk_code_table.hpp"
 #include "foglab/stimulus/rate_source.hpp"
+#include "foglab/stimulus/sigma_delta_injector.hpp"
 
 namespace foglab {
 
@@ -36,6 +42,8 @@ struct PhaseEngineOptions {
   // Add the earth-rate component of [site]/[mount] to the source. A turntable source that computes the whole
   // inertial rate itself turns this off.
   bool include_earth_rate = true;
+  // The simulated rate the injector applies (rad/s, nominal: as if its gain were exact); none when null.
+  RateSourcePtr injected_rate;
 };
 
 // One decimated output sample.
@@ -43,6 +51,7 @@ struct OutputSample {
   double time_s = 0.0;            // centre of the output period
   double rate_rad_per_s = 0.0;    // gyro output, -(mean feedback step) / K_s
   double input_rad_per_s = 0.0;   // mean true input rate (applied + earth) over the period
+  double injected_rad_per_s = 0.0;  // mean nominal injected rate: injector steps x Omega_LSB / steps
   double ramp_phase_rad = 0.0;    // R at the end of the period
   std::int64_t resets = 0;        // 2 pi resets during the period
   std::int64_t net_resets = 0;    // the same with sign (+1: ramp dropped by 2 pi)
@@ -78,7 +87,7 @@ class PhaseEngine {
   void run(std::int64_t steps);
   // The drive phi_s + w per step comes from drive_buffer_ (kBuffered) or, for an affine noiseless source, from
   // drive = base + floor(i slope_q / 2^32), with base and slope_q set by run().
-  template <bool kCrosstalk, bool kBuffered, class R>
+  template <bool kCrosstalk, bool kBuffered, bool kInject, class R>
   void kernel(R& ramp, std::int64_t count);
 
   DerivedQuantities derived_;
@@ -91,6 +100,16 @@ class PhaseEngine {
   DacStep dac_;
   RateIntegrator integrator_;
   std::shared_ptr<const CrosstalkCodeTable> crosstalk_;  // immutable, shared by copies
+
+  // The injector and its path through the adder.
+  RateSourcePtr injected_;
+  SigmaDeltaInjector injector_;
+  InjectorDac injector_dac_;
+  std::int64_t injector_lsb_units_ = 0;        // g LSB, register units
+  std::int64_t injector_phase_units_ = 0;      // g j LSB, the injector's drive phase
+  std::int64_t injector_crosstalk_q_ = 0;      // round(k_inj 2^32)
+  bool drive_crosstalk_ = false;               // e at c + j
+  std::int64_t period_injected_steps_ = 0;
 
   std::int64_t step_ = 0;
   std::int64_t total_resets_ = 0;

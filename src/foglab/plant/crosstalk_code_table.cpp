@@ -6,7 +6,7 @@
 
 namespace foglab {
 
-CrosstalkCodeTable::CrosstalkCodeTable(const GyroConfig& config) {
+CrosstalkCodeTable::CrosstalkCodeTable(const GyroConfig& config, bool extend_for_injector) {
   const int n = config.loop.ramp_bits;
   std::int64_t count = std::int64_t{1} << n;
   switch (config.loop.ramp_reset) {
@@ -17,6 +17,7 @@ CrosstalkCodeTable::CrosstalkCodeTable(const GyroConfig& config) {
       count *= 2;
       break;
   }
+  if (extend_for_injector) count += std::int64_t{1} << n;
   active = has_phase_crosstalk(config.crosstalk);
   if (!active) return;
   units.resize(static_cast<std::size_t>(count));

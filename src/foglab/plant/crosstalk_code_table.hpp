@@ -1,7 +1,9 @@
 // e(R) evaluated at every DAC code of the ramp, in register units: the crosstalk is a function of the
 // DAC-quantised ramp phase, so one lookup per transit time serves every phase-domain model.
 //   table[code + offset] = round(e(code * LSB) * 2^48 / 2 pi)
-// for code over the architecture's range ([0, 2^N), [-2^(N-1), 2^(N-1)) or [-2^N, 2^N)).
+// for code over the architecture's range ([0, 2^N), [-2^(N-1), 2^(N-1)) or [-2^N, 2^N)). With crosstalk from the
+// summed drive (source = "drive") and an injector on the adder, e is a function of the sum of the two DAC codes,
+// the injector's in [0, 2^N): the table then extends 2^N codes further up (extend_for_injector).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +14,7 @@
 namespace foglab {
 
 struct CrosstalkCodeTable final {
-  CrosstalkCodeTable(const GyroConfig& config);
+  explicit CrosstalkCodeTable(const GyroConfig& config, bool extend_for_injector = false);
 
   std::int64_t offset = 0;             // code + offset indexes units
   std::vector<std::int64_t> units;     // e per code, register units

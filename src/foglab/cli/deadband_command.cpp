@@ -1,0 +1,214 @@
+// `foglab deadband GYRO.toml --method injected [--from R1 --to R2 --sweep-rate S] [--true-rate R]`
+// `foglab deadband GYRO.toml --method turntable [--table-rate W --span A --tilt B]`
+// The dead-band procedures of procedures/deadband_procedure.hpp, with SPEC.md's fields and the per-block data a
+// plot needs. Defaults come from the configured model's closed-form band (with_defaults).
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "foglab/cli/command.hpp"
+#include "foglab/cli/common.hpp"
+#include "foglab/config/derived.hpp"
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/core/quantity.hpp"
+#include "foglab/procedures/deadband_procedure.hpp"
+
+namespace foglab::cli {
+namespace {
+
+struct DeadbandCliOptions {
+  CommonOptions common;
+  std::string method = "injected";
+  std::string from;
+  std::string to;
+  std::string sweep_rate;
+  std::string true_rate = "0";
+  double table_rate_deg_per_s = 0.001;
+  double span_deg = 0.0;
+  double tilt_deg = 0.0;
+  std::string block;
+  std::string out;
+  bool points = true;
+};
+
+double dph(double rad_per_s) { return rad_per_s_to_deg_per_h(rad_per_s); }
+
+nlohmann::ordered_json to_json(const GyroConfig& c, const DeadbandResult& r, const DeadbandOptions& o,
+                               bool points) {
+  const DerivedQuantities d = derive(c);
+  nlohmann::ordered_json j;
+  j["method"] = r.method == DeadbandMethod::kInjected ? "injected" : "turntable";
+  j["lower_deg_per_h"] = dph(r.lower_rad_per_s);
+  j["upper_deg_per_h"] = dph(r.upper_rad_per_s);
+  j["half_width_deg_per_h"] = dph(0.5 * (r.upper_rad_per_s - r.lower_rad_per_s));
+  j["center_deg_per_h"] = dph(0.5 * (r.upper_rad_per_s + r.lower_rad_per_s));
+  j["half_width_source"] = r.source;
+  j["k_estimate"] = r.k_estimate;
+  j["gyro_time_s"] = r.gyro_time_s;
+  if (r.method == DeadbandMethod::kTurntable) {
+    j["zero_output_duration_s"] = r.raw.found ? r.raw.end_s - r.raw.start_s : 0.0;
+    j["eq10_half_width_deg_per_h"] = dph(r.eq10_half_width_rad_per_s);
+    j["table_rate_deg_per_s"] = o.table_rate_deg_per_s;
+    j["span_deg"] = o.span_deg;
+    j["tilt_deg"] = o.tilt_deg;
+  } else {
+    j["from_deg_per_h"] = dph(o.from_rad_per_s);
+    j["to_deg_per_h"] = dph(o.to_rad_per_s);
+    j["sweep_rate_deg_per_h_per_s"] = dph(o.sweep_rate_rad_per_s2);
+    j["true_rate_deg_per_h"] = dph(o.true_rate_rad_per_s);
+  }
+  j["crosstalk_source"] = std::string(enum_to_name(c.crosstalk.source));
+  nlohmann::ordered_json fit;
+  fit["ok"] = r.fit_ok;
+  fit["scale"] = r.fit.params.scale;
+  fit["scale_sd"] = r.fit.scale_sd;
+  fit["bias_deg_per_h"] = dph(r.fit.params.bias_rad_per_s);
+  fit["bias_sd_deg_per_h"] = dph(r.fit.bias_sd_rad_per_s);
+  fit["lower_deg_per_h"] = dph(r.fit_lower_rad_per_s);
+  fit["upper_deg_per_h"] = dph(r.fit_upper_rad_per_s);
+  fit["half_width_sd_deg_per_h"] = dph(r.fit_half_width_sd_rad_per_s);
+  fit["residual_rms_deg_per_h"] = dph(r.fit.residual_rms_rad_per_s);
+  fit["iterations"] = r.fit.iterations;
+  fit["initial_ramp_rad"] = r.fit.window.initial_ramp_rad;
+  fit["window_start_s"] = r.record.size() ? r.record.time_s[r.fit.window.first] - 0.5 * r.record.block_s : 0.0;
+  fit["window_end_s"] =
+      r.record.size() && r.fit.window.last > 0 ? r.record.time_s[r.fit.window.last - 1] + 0.5 * r.record.block_s : 0.0;
+  j["fit"] = fit;
+  nlohmann::ordered_json raw;
+  raw["found"] = r.raw.found;
+  raw["lower_deg_per_h"] = dph(r.raw.lower_rad_per_s);
+  raw["upper_deg_per_h"] = dph(r.raw.upper_rad_per_s);
+  raw["half_width_deg_per_h"] = dph(0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s));
+  raw["start_s"] = r.raw.start_s;
+  raw["end_s"] = r.raw.end_s;
+  raw["plateau_deg_per_h"] = dph(r.raw.plateau_rad_per_s);
+  raw["k_plateau"] = r.k_plateau;
+  raw["sweep_rate_deg_per_h_per_s"] = dph(r.raw.sweep_rate_rad_per_s2);
+  raw["block_noise_deg_per_h"] = dph(r.raw.noise_rad_per_s);
+  raw["window_blocks"] = r.raw.window_blocks;
+  j["zero_output"] = raw;
+  if (r.theory_lower_rad_per_s) {
+    j["theory_lower_deg_per_h"] = dph(*r.theory_lower_rad_per_s);
+    j["theory_upper_deg_per_h"] = dph(*r.theory_upper_rad_per_s);
+  } else {
+    j["theory_lower_deg_per_h"] = nullptr;
+    j["theory_upper_deg_per_h"] = nullptr;
+  }
+  j["lsb_rate_deg_per_h"] = d.lsb_rate_deg_per_h;
+  j["seed"] = c.noise.seed;
+  if (points) {
+    nlohmann::ordered_json p;
+    p["block_s"] = r.record.block_s;
+    std::vector<double> in(r.record.size());
+    std::vector<double> out(r.record.size());
+    for (std::size_t i = 0; i < r.record.size(); ++i) {
+      in[i] = dph(r.record.input_rad_per_s[i]);
+      out[i] = dph(r.record.output_rad_per_s[i]);
+    }
+    p["time_s"] = r.record.time_s;
+    p["input_deg_per_h"] = in;
+    p["output_deg_per_h"] = out;
+    p["resets"] = r.record.resets;
+    j["points"] = p;
+  }
+  return j;
+}
+
+int run_deadband_cli(const DeadbandCliOptions& o) {
+  const GyroConfig config = load_gyro(o.common);
+  const DerivedQuantities d = derive(config);
+  DeadbandOptions opt;
+  opt.method = o.method == "turntable" ? DeadbandMethod::kTurntable : DeadbandMethod::kInjected;
+  if (!o.from.empty() || !o.to.empty()) {
+    if (o.from.empty() || o.to.empty()) throw InputError("--from and --to go together");
+    opt.from_rad_per_s = parse_rate_arg(o.from, "--from", d);
+    opt.to_rad_per_s = parse_rate_arg(o.to, "--to", d);
+    if (opt.from_rad_per_s == opt.to_rad_per_s) throw InputError("--from and --to: must differ");
+  }
+  if (!o.sweep_rate.empty()) {
+    opt.sweep_rate_rad_per_s2 = parse_rate_arg(o.sweep_rate, "--sweep-rate", d);
+    if (!(opt.sweep_rate_rad_per_s2 > 0.0)) throw InputError("--sweep-rate: must be positive ((deg/h)/s)");
+  }
+  opt.true_rate_rad_per_s = parse_rate_arg(o.true_rate, "--true-rate", d);
+  if (!(o.table_rate_deg_per_s > 0.0) || !std::isfinite(o.table_rate_deg_per_s) || o.table_rate_deg_per_s > 100.0) {
+    throw InputError("--table-rate: must lie in (0, 100] deg/s");
+  }
+  if (!(o.span_deg >= 0.0) || o.span_deg > 360.0) throw InputError("--span: must lie in (0, 360] deg");
+  if (!std::isfinite(o.tilt_deg) || std::abs(o.tilt_deg) > 90.0) throw InputError("--tilt: must lie in [-90, 90] deg");
+  opt.table_rate_deg_per_s = o.table_rate_deg_per_s;
+  opt.span_deg = o.span_deg;
+  opt.tilt_deg = o.tilt_deg;
+  if (!o.block.empty()) {
+    opt.block_s = parse_duration_s(o.block, "--block");
+    if (!(opt.block_s > 0.0)) throw InputError("--block: must be positive");
+  }
+  opt.trace_path = o.out;
+  opt = with_defaults(config, opt);
+  const DeadbandResult r = run_deadband(config, opt);
+  const nlohmann::ordered_json j = to_json(config, r, opt, o.points);
+  if (o.common.json) {
+    print_json(j);
+    return 0;
+  }
+  std::cout << fmt::format("foglab deadband: {} by the {} method, {:.6g} s of gyro time\n", config.name,
+                           j["method"].get<std::string>(), r.gyro_time_s);
+  if (r.method == DeadbandMethod::kInjected) {
+    std::cout << fmt::format("  injected sweep {:.6g} -> {:.6g} deg/h at {:.4g} (deg/h)/s, true rate {:.6g} deg/h\n",
+                             dph(opt.from_rad_per_s), dph(opt.to_rad_per_s), dph(opt.sweep_rate_rad_per_s2),
+                             dph(opt.true_rate_rad_per_s));
+  } else {
+    std::cout << fmt::format("  turntable {:.4g} deg/s over {:.4g} deg through east, tilt {:.4g} deg\n",
+                             opt.table_rate_deg_per_s, opt.span_deg, opt.tilt_deg);
+  }
+  std::cout << fmt::format("  dead band ({})           [{:+.5f}, {:+.5f}] deg/h, half width {:.5f} deg/h\n", r.source,
+                           j["lower_deg_per_h"].get<double>(), j["upper_deg_per_h"].get<double>(),
+                           j["half_width_deg_per_h"].get<double>());
+  if (r.fit_ok) {
+    std::cout << fmt::format("  fit: scale {:.5g} +- {:.2g}, bias {:+.5f} +- {:.2g} deg/h, residual {:.3g} deg/h\n",
+                             r.fit.params.scale, r.fit.scale_sd, dph(r.fit.params.bias_rad_per_s),
+                             dph(r.fit.bias_sd_rad_per_s), dph(r.fit.residual_rms_rad_per_s));
+  }
+  if (r.raw.found) {
+    std::cout << fmt::format("  zero-output reading       [{:+.5f}, {:+.5f}] deg/h over {:.1f} s; plateau {:+.5f} deg/h "
+                             "(k from plateau {:.4g})\n",
+                             dph(r.raw.lower_rad_per_s), dph(r.raw.upper_rad_per_s), r.raw.end_s - r.raw.start_s,
+                             dph(r.raw.plateau_rad_per_s), r.k_plateau);
+  } else {
+    std::cout << "  zero-output reading       none: the output followed the input throughout\n";
+  }
+  if (r.method == DeadbandMethod::kTurntable) {
+    std::cout << fmt::format("  eq. 10 reading            +-{:.5f} deg/h\n", dph(r.eq10_half_width_rad_per_s));
+  }
+  if (r.theory_lower_rad_per_s) {
+    std::cout << fmt::format("  closed form (configured)  [{:+.5f}, {:+.5f}] deg/h\n", dph(*r.theory_lower_rad_per_s),
+                             dph(*r.theory_upper_rad_per_s));
+  }
+  std::cout << fmt::format("  k estimate {:.5g}\n", r.k_estimate);
+  if (!o.out.empty()) std::cout << "  trace written to " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Command register_deadband(CLI::App& root) {
+  auto o = std::make_shared<DeadbandCliOptions>();
+  CLI::App* app = root.add_subcommand("deadband", "measure the dead band: simulated-rate self-test or turntable");
+  add_gyro_options(*app, o->common);
+  app->add_option("--method", o->method, "injected | turntable")->check(CLI::IsMember({"injected", "turntable"}));
+  app->add_option("--from", o->from, "injected rate at the start of the sweep (deg/h unless suffixed)");
+  app->add_option("--to", o->to, "injected rate at the end of the sweep");
+  app->add_option("--sweep-rate", o->sweep_rate, "sweep rate, (deg/h)/s");
+  app->add_option("--true-rate", o->true_rate, "true applied rotation during the self-test (deg/h unless suffixed)");
+  app->add_option("--table-rate", o->table_rate_deg_per_s, "turntable rate, deg/s");
+  app->add_option("--span", o->span_deg, "turntable sweep through east, deg");
+  app->add_option("--tilt", o->tilt_deg, "tilt of the input axis, deg");
+  app->add_option("--block", o->block, "analysis block length (s unless suffixed)");
+  app->add_option("--out", o->out, "write the output trace (.csv or .npy)");
+  app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");
+  return {app, [o] { return run_deadband_cli(*o); }};
+}
+
+}  // namespace foglab::cli

@@ -1,0 +1,244 @@
+#include "foglab/procedures/deadband_procedure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/io/trace_writer.hpp"
+#include "foglab/loop/lock_theory.hpp"
+#include "foglab/loop/phase_engine.hpp"
+#include "foglab/stimulus/rate_profile.hpp"
+#include "foglab/stimulus/turntable.hpp"
+
+namespace foglab {
+namespace {
+
+constexpr double kDefaultSweepTime_s = 2400.0;
+
+// Half-width and centre of the closed-form band (input rate), or a 1 deg/h stand-in when there is none.
+void expected_band(const GyroConfig& c, double& center, double& half) {
+  if (auto band = lock_interval_rate_rad_per_s(c)) {
+    center = 0.5 * (band->lower_rad + band->upper_rad);
+    half = 0.5 * (band->upper_rad - band->lower_rad);
+  } else {
+    center = 0.0;
+    half = deg_per_h_to_rad_per_s(1.0) / 2.5;
+  }
+}
+
+
+// The fit window: from the last reset before the locked core (the model's ramp starts there at its post-reset value)
+// to the block after the second reset past it; the whole record when no reset bounds the core.
+FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, double ks, double tau) {
+  const SweepRecord& rec = r.record;
+  FitWindow w{0, rec.size(), 0.0};
+  if (!r.raw.found || !r.raw.from_resets) return w;
+  if (r.raw.core_first > 0) {
+    w.first = r.raw.core_first;
+    // Output > 0 means a falling ramp (s < 0): its reset raised it by 2 pi.
+    const double before = rec.output_rad_per_s[r.raw.core_first - 1];
+    w.initial_ramp_rad = model.ramp_after_reset(before > 0.0 ? -1 : +1);
+    // The reset happened within the block before: the ramp has travelled at most a block at the speed the output
+    // shows there, |dR/dt| = K_s |Omega_out| / tau (twice that, for the noise).
+    w.initial_ramp_span_rad = 2.0 * ks * std::abs(before) * rec.block_s / tau + 1e-3;
+  }
+  int resets_after = 0;
+  std::size_t i = r.raw.core_last;
+  for (; i < rec.size(); ++i) {
+    if (rec.resets[i] > 0 && ++resets_after == 2) break;
+  }
+  w.last = std::min(rec.size(), i + 1);
+  return w;
+}
+
+// Start of the fit. The scale: the plateau's k where the model is linear (else from the raw width). The centre:
+// from the exit, the first reset after the locked core, which comes when the input has passed the static edge by
+// the plateau (tau/k dOmega/dt): edge = Omega_exit - plateau, centre = edge -+ the half width the scale gives. The
+// entry is no guide (the last sawtooth cycle before lock ends anywhere near the edge). Then the best of a small grid
+// of biases around that, since a wrong count of resets in the window is a local minimum.
+SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult& r, const FitWindow& w) {
+  SweptModelParams p{model.configured_scale(), 0.0};
+  double lo = 0.0;
+  double hi = 0.0;
+  if (!r.raw.found || !model.lock_interval(p, lo, hi) || !(hi > lo)) return p;
+  const SweepRecord& rec = r.record;
+  const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
+  p.scale = model.configured_scale() * raw_half / (0.5 * (hi - lo));
+  if (r.k_plateau > 0.0 && model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0) p.scale = r.k_plateau;  // linear
+  model.lock_interval({p.scale, 0.0}, lo, hi);
+  const double half = 0.5 * (hi - lo);
+  double center = 0.5 * (r.raw.lower_rad_per_s + r.raw.upper_rad_per_s);
+  std::size_t exit = r.raw.core_last;
+  while (exit < rec.size() && rec.resets[exit] == 0) ++exit;
+  if (r.raw.from_resets && exit < rec.size()) {
+    const double up = r.raw.sweep_rate_rad_per_s2 > 0.0 ? 1.0 : -1.0;
+    const double edge = rec.input_rad_per_s[exit] - r.raw.plateau_rad_per_s;
+    center = edge - up * half;
+  }
+  p.bias_rad_per_s = 0.5 * (lo + hi) - center;
+  // The plateau (and so the exit's lag) is exact only for the linear model: search wider for the others.
+  const bool linear = model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0;
+  const std::vector<double> scales = linear ? std::vector<double>{1.0} : std::vector<double>{0.8, 0.9, 1.0, 1.1, 1.25};
+  const int steps = linear ? 8 : 20;
+  SweptModelParams best = p;
+  double best_cost = -1.0;
+  for (int i = -steps; i <= steps; ++i)
+  for (double f : scales) {
+    const SweptModelParams q{p.scale * f, p.bias_rad_per_s + 0.02 * i * half};
+    const auto pred = model.predict(rec, q, w.first, w.last, w.initial_ramp_rad);
+    double cost = 0.0;
+    for (std::size_t j = 0; j < pred.size(); ++j) cost += std::pow(rec.output_rad_per_s[w.first + j] - pred[j], 2);
+    if (best_cost < 0.0 || cost < best_cost) {
+      best_cost = cost;
+      best = q;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
+  const DerivedQuantities d = derive(c);
+  double center = 0.0;
+  double half = 0.0;
+  expected_band(c, center, half);
+  if (o.method == DeadbandMethod::kInjected) {
+    // Sweep the input over the expected band +-2.5 half-widths in 2400 s.
+    const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+    if (o.from_rad_per_s == 0.0 && o.to_rad_per_s == 0.0) {
+      o.from_rad_per_s = center - 2.5 * half - offset;
+      o.to_rad_per_s = center + 2.5 * half - offset;
+    }
+    if (o.sweep_rate_rad_per_s2 == 0.0) {
+      o.sweep_rate_rad_per_s2 = std::abs(o.to_rad_per_s - o.from_rad_per_s) / kDefaultSweepTime_s;
+    }
+  } else if (o.span_deg == 0.0) {
+    // A span that crosses the expected band +-3 half-widths: sin(alpha) Omega_h = 3 half.
+    const double h = deg_per_h_to_rad_per_s(d.earth_rate_horizontal_deg_per_h);
+    o.span_deg = 2.0 * std::asin(std::min(1.0, (std::abs(center) + 3.0 * half) / h)) * kDegPerRad;
+  }
+  return o;
+}
+
+DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method) {
+  const DerivedQuantities d = derive(c);
+  DeadbandResult r;
+  r.method = method;
+  r.record = std::move(record);
+  r.gyro_time_s = static_cast<double>(r.record.size()) * r.record.block_s;
+  if (auto band = lock_interval_rate_rad_per_s(c)) {
+    r.theory_lower_rad_per_s = band->lower_rad;
+    r.theory_upper_rad_per_s = band->upper_rad;
+  }
+  r.raw = read_zero_output(r.record);
+  r.k_plateau = k_from_plateau(r.raw, d.tau_s);
+
+  const SweptLoopModel model(c);
+  const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
+  r.fit = fit_swept_model(model, r.record, initial_guess(model, r, window), window, r.raw.noise_rad_per_s);
+  r.fit_ok = std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
+             model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
+  if (r.fit_ok) {
+    double lo_p = 0.0;
+    double hi_p = 0.0;
+    model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
+    r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
+    r.lower_rad_per_s = r.fit_lower_rad_per_s;
+    r.upper_rad_per_s = r.fit_upper_rad_per_s;
+    r.source = "fit";
+  } else {
+    r.lower_rad_per_s = r.raw.lower_rad_per_s;
+    r.upper_rad_per_s = r.raw.upper_rad_per_s;
+    r.source = r.raw.found ? "zero-output" : "none";
+  }
+  // k: the fit's for the linear model; otherwise the linear k of the same band width in this architecture.
+  if (c.crosstalk.model == CrosstalkModel::kLinear && r.fit_ok) {
+    r.k_estimate = r.fit.params.scale;
+  } else {
+    const double width_phase = (r.upper_rad_per_s - r.lower_rad_per_s) * d.sagnac_scale_s;
+    const double range = c.loop.ramp_reset == RampReset::kBipolar ? 2.0 * kTwoPi : kTwoPi;
+    r.k_estimate = width_phase / range;
+  }
+  return r;
+}
+
+DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options) {
+  const DeadbandOptions o = with_defaults(c, options);
+  const DerivedQuantities d = derive(c);
+  PhaseEngineOptions engine_options;
+  RateSourcePtr applied;
+  double duration = 0.0;
+  std::shared_ptr<const TurntableRate> table;
+  if (o.method == DeadbandMethod::kInjected) {
+    if (!(o.sweep_rate_rad_per_s2 > 0.0) || !std::isfinite(o.sweep_rate_rad_per_s2)) {
+      throw InputError("--sweep-rate: must be positive");
+    }
+    auto sweep = std::make_shared<SweepRate>(o.from_rad_per_s, o.to_rad_per_s, o.sweep_rate_rad_per_s2);
+    duration = sweep->duration_s();
+    engine_options.injected_rate = sweep;
+    applied = std::make_shared<ConstantRate>(o.true_rate_rad_per_s);
+  } else {
+    if (!(o.table_rate_deg_per_s > 0.0) || !(o.span_deg > 0.0)) {
+      throw InputError("--table-rate and --span: must be positive");
+    }
+    table = std::make_shared<TurntableRate>(c.site.latitude_deg, 90.0 - 0.5 * o.span_deg, o.table_rate_deg_per_s,
+                                            o.tilt_deg + c.mount.axis_elevation_deg);
+    applied = table;
+    engine_options.include_earth_rate = false;
+    duration = o.span_deg / o.table_rate_deg_per_s;
+  }
+  if (!(duration > 0.0) || duration > 1e7) throw InputError("the sweep must last between 0 and 1e7 s");
+  PhaseEngine engine(c, applied, engine_options);
+  const double period = engine.derived().output_period_s;
+  const auto outputs = static_cast<std::int64_t>(std::floor(duration / period));
+  if (outputs < 16) throw InputError("the sweep is shorter than 16 output samples; slow it down");
+  double block = o.block_s > 0.0 ? o.block_s : std::max(period, duration / 3000.0);
+  const auto per_block = std::max<std::int64_t>(1, std::llround(block / period));
+  block = static_cast<double>(per_block) * period;
+
+  std::unique_ptr<TraceWriter> trace;
+  if (!o.trace_path.empty()) {
+    trace = make_trace_writer(o.trace_path, {{"time_s"}, {"rate_deg_per_h"}, {"applied_deg_per_h"},
+                                             {"injected_deg_per_h"}, {"ramp_phase_rad"}, {"resets", true}});
+  }
+  SweepRecord rec;
+  rec.block_s = block;
+  double sum_in = 0.0;
+  double sum_out = 0.0;
+  std::int64_t sum_resets = 0;
+  for (std::int64_t i = 0; i < outputs; ++i) {
+    const OutputSample s = engine.next_output();
+    const double input = s.input_rad_per_s + s.injected_rad_per_s;
+    if (trace) {
+      const double row[] = {s.time_s, rad_per_s_to_deg_per_h(s.rate_rad_per_s), rad_per_s_to_deg_per_h(input),
+                            rad_per_s_to_deg_per_h(s.injected_rad_per_s), s.ramp_phase_rad,
+                            static_cast<double>(s.resets)};
+      trace->write_row(row);
+    }
+    sum_in += input;
+    sum_out += s.rate_rad_per_s;
+    sum_resets += s.resets;
+    if ((i + 1) % per_block == 0) {
+      rec.time_s.push_back((static_cast<double>(i + 1) - 0.5 * static_cast<double>(per_block)) * period);
+      rec.input_rad_per_s.push_back(sum_in / static_cast<double>(per_block));
+      rec.output_rad_per_s.push_back(sum_out / static_cast<double>(per_block));
+      rec.resets.push_back(sum_resets);
+      sum_in = sum_out = 0.0;
+      sum_resets = 0;
+    }
+  }
+  if (trace) trace->close();
+  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method);
+  r.gyro_time_s = static_cast<double>(engine.steps()) * d.tau_s;
+  if (o.method == DeadbandMethod::kTurntable && r.raw.found) {
+    const double alpha_deg = 0.5 * (r.raw.end_s - r.raw.start_s) * o.table_rate_deg_per_s;
+    r.eq10_half_width_rad_per_s = kEarthRate_rad_per_s * cos_deg(c.site.latitude_deg) * sin_deg(alpha_deg);
+  }
+  return r;
+}
+
+}  // namespace foglab

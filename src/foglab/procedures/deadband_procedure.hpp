@@ -1,0 +1,70 @@
+// The dead-band procedures of issue 4 (PHYSICS.md sections 5 and 8), both run on the phase engine:
+//  - injected (the self-test): the injector sweeps a simulated rate from `from` to `to` at `sweep rate` on top of
+//    a constant true rate; the gyro needs no turntable.
+//  - turntable: a table turning about the vertical at W sweeps the level axis through east over `span`, so the
+//    earth-rate component crosses zero at Omega_e cos(lat) W.
+// Both record block means of input (true + nominal injected rate) and output, then
+//  1. read the zero-output interval model-free (zero_output.hpp): the raw reading, and k from the plateau;
+//  2. fit the swept-loop model (crosstalk scale, bias) to the whole record: the best estimate of the static edges,
+//     with uncertainties (swept_fit.hpp). lower/upper/half_width/center are the fit's unless the fit failed.
+// The turntable also reports the paper's eq. 10 reading Omega_e cos(lat) sin(alpha), alpha = W T_zero / 2.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "foglab/config/gyro_config.hpp"
+#include "foglab/procedures/sweep_record.hpp"
+#include "foglab/procedures/swept_fit.hpp"
+#include "foglab/procedures/zero_output.hpp"
+
+namespace foglab {
+
+enum class DeadbandMethod { kInjected, kTurntable };
+
+struct DeadbandOptions {
+  DeadbandMethod method = DeadbandMethod::kInjected;
+  // injected: simulated rate from -> to (rad/s) at sweep_rate (rad/s^2), over a true applied rate
+  double from_rad_per_s = 0.0;
+  double to_rad_per_s = 0.0;
+  double sweep_rate_rad_per_s2 = 0.0;
+  double true_rate_rad_per_s = 0.0;
+  // turntable
+  double table_rate_deg_per_s = 0.001;
+  double span_deg = 0.0;
+  double tilt_deg = 0.0;
+  // analysis blocks (0: automatic) and an optional trace of the engine's output samples
+  double block_s = 0.0;
+  std::string trace_path;
+};
+
+struct DeadbandResult {
+  DeadbandMethod method = DeadbandMethod::kInjected;
+  // Best estimate (input rates, rad/s) and where it came from: "fit" or "zero-output".
+  double lower_rad_per_s = 0.0;
+  double upper_rad_per_s = 0.0;
+  std::string source = "fit";
+  double k_estimate = 0.0;
+  double gyro_time_s = 0.0;
+  ZeroOutputReading raw;
+  double k_plateau = 0.0;
+  SweptFit fit;
+  bool fit_ok = false;
+  double fit_lower_rad_per_s = 0.0;
+  double fit_upper_rad_per_s = 0.0;
+  double fit_half_width_sd_rad_per_s = 0.0;
+  std::optional<double> theory_lower_rad_per_s;
+  std::optional<double> theory_upper_rad_per_s;
+  double eq10_half_width_rad_per_s = 0.0;  // turntable only
+  SweepRecord record;
+};
+
+// Fills the options left at zero with defaults from the configuration (see the .cpp).
+DeadbandOptions with_defaults(const GyroConfig& config, DeadbandOptions options);
+
+DeadbandResult run_deadband(const GyroConfig& config, const DeadbandOptions& options);
+
+// Steps 1 and 2 on a record already taken (also for the analysis of logs).
+DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method);
+
+}  // namespace foglab

@@ -1,0 +1,186 @@
+// The dead-band procedures against the closed forms of PHYSICS.md section 5 and the paper's experiment.
+//
+// Tolerances. The fit's model is the slow-time limit of the engine's discrete loop, which differs from it by a
+// relative O(k/K) (tests/loop/phase_engine_test.cpp: within 2 k / K); blocks resolve the exit reset to one block;
+// so a fitted edge may sit 2 k / K of the half-width plus one block's sweep (S block) from the closed form.
+#include "foglab/procedures/deadband_procedure.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/config/load_config.hpp"
+#include "foglab/core/constants.hpp"
+#include "foglab/loop/lock_theory.hpp"
+#include "foglab/loop/phase_engine.hpp"
+#include "foglab/stimulus/rate_profile.hpp"
+#include "test_gyro.hpp"
+
+namespace foglab {
+namespace {
+
+// A fast gyro: k = 1e-4 gives tau/k = 0.11 s; tests sweep +-2.5 half-widths in 60 tau/k (6.5 s of gyro time).
+GyroConfig fast_gyro(RampReset reset) {
+  GyroConfig c = test::linear_gyro(1e-4, reset, 15);
+  c.loop.output_rate_hz = 4000.0;
+  return c;
+}
+
+DeadbandOptions injected_over(const GyroConfig& c, double sweep_time_s) {
+  DeadbandOptions o;
+  o.method = DeadbandMethod::kInjected;
+  o = with_defaults(c, o);
+  o.sweep_rate_rad_per_s2 = std::abs(o.to_rad_per_s - o.from_rad_per_s) / sweep_time_s;
+  return o;
+}
+
+void expect_band(const GyroConfig& c, const DeadbandResult& r, const DeadbandOptions& o) {
+  const auto band = lock_interval_rate_rad_per_s(c);
+  ASSERT_TRUE(band.has_value());
+  ASSERT_TRUE(r.fit_ok);
+  EXPECT_EQ(r.source, "fit");
+  const double half = 0.5 * (band->upper_rad - band->lower_rad);
+  const double k_rel = c.crosstalk.model == CrosstalkModel::kLinear ? c.crosstalk.k : c.crosstalk.amplitude_rad;
+  const double tol = 2.0 * k_rel / c.loop.gain * half + o.sweep_rate_rad_per_s2 * r.record.block_s;
+  EXPECT_NEAR(r.lower_rad_per_s, band->lower_rad, tol);
+  EXPECT_NEAR(r.upper_rad_per_s, band->upper_rad, tol);
+}
+
+TEST(InjectedSelfTest, FindsTheClosedFormBandOfEachArchitecture) {
+  // Bipolar (-2 pi k, 2 pi k), centered [-pi k, pi k), wrap (-2 pi k, 0]: the wrapping ramp's band is one-sided.
+  for (RampReset reset : {RampReset::kBipolar, RampReset::kCentered, RampReset::kWrap}) {
+    const GyroConfig c = fast_gyro(reset);
+    const DeadbandOptions o = injected_over(c, 60.0 * derive(c).tau_s / c.crosstalk.k);
+    const DeadbandResult r = run_deadband(c, o);
+    SCOPED_TRACE(static_cast<int>(reset));
+    expect_band(c, r, o);
+    EXPECT_NEAR(r.k_estimate, c.crosstalk.k, 2.0 * c.crosstalk.k * c.crosstalk.k / c.loop.gain + 1e-3 * c.crosstalk.k);
+    // The raw zero-output reading lags the static edges by about the plateau, tau/k dOmega/dt, at most.
+    ASSERT_TRUE(r.raw.found);
+    const double plateau = derive(c).tau_s / c.crosstalk.k * o.sweep_rate_rad_per_s2;
+    EXPECT_NEAR(r.raw.plateau_rad_per_s, plateau, 0.1 * plateau);
+    EXPECT_NEAR(r.k_plateau, c.crosstalk.k, 0.1 * c.crosstalk.k);
+  }
+}
+
+TEST(InjectedSelfTest, FindsTheSineBand) {
+  // Sine: |phi_s| < A, whatever the phase theta.
+  GyroConfig c = test::sine_gyro(5e-4, 0.7, RampReset::kBipolar, 15);
+  c.loop.output_rate_hz = 4000.0;
+  const DeadbandOptions o = injected_over(c, 60.0 * derive(c).tau_s / 5e-4);
+  const DeadbandResult r = run_deadband(c, o);
+  expect_band(c, r, o);
+}
+
+TEST(InjectedSelfTest, ATrueRateShiftsTheInjectedBandByItself) {
+  // lower/upper are input rates (true + injected): a true rotation inside the test leaves them where they were.
+  const GyroConfig c = fast_gyro(RampReset::kBipolar);
+  DeadbandOptions o;
+  o.true_rate_rad_per_s = 0.3 * lock_interval_rate_rad_per_s(c)->upper_rad;
+  o = with_defaults(c, o);
+  o.sweep_rate_rad_per_s2 = std::abs(o.to_rad_per_s - o.from_rad_per_s) / (60.0 * derive(c).tau_s / c.crosstalk.k);
+  const DeadbandResult r = run_deadband(c, o);
+  expect_band(c, r, o);
+}
+
+TEST(InjectedSelfTest, InjectionIsRotationWhenCrosstalkIsOnTheFeedbackSide) {
+  // The staircase of 0/1-LSB steps acts on the interferometer as a Sagnac phase: the same profile applied as a true
+  // rate or injected gives the same output, up to the injector's quantisation (less than one LSB per window, as the
+  // sigma-delta guarantees) and the loop's response to it.
+  const GyroConfig c = fast_gyro(RampReset::kBipolar);
+  const DerivedQuantities d = derive(c);
+  const double edge = lock_interval_rate_rad_per_s(c)->upper_rad;
+  auto profile = std::make_shared<SweepRate>(-2.0 * edge, 2.0 * edge, 4.0 * edge / (40.0 * d.tau_s / 1e-4));
+  PhaseEngine rotated(c, profile);
+  PhaseEngineOptions inj;
+  inj.injected_rate = profile;
+  PhaseEngine injected(c, std::make_shared<ConstantRate>(0.0), inj);
+  const int per_window = static_cast<int>(profile->duration_s() / rotated.derived().output_period_s / 40.0);
+  const double window_steps = static_cast<double>(per_window * rotated.steps_per_output());
+  for (int w = 0; w < 40; ++w) {
+    double a = 0.0;
+    double b = 0.0;
+    for (int i = 0; i < per_window; ++i) {
+      a += rotated.next_output().rate_rad_per_s;
+      b += injected.next_output().rate_rad_per_s;
+    }
+    EXPECT_NEAR(a / per_window, b / per_window, 3.0 * d.lsb_rate_rad_per_s / window_steps + 1e-3 * edge) << w;
+  }
+}
+
+TEST(InjectedSelfTest, MisreportsCrosstalkFromTheSummedDrive) {
+  // source = "drive": the loop locks the summed drive D = R_fb + R_inj, so the injected rate passes through the lock
+  // (the feedback ramp just cancels the injector's) and the self-test misses the band, while the same gyro on a
+  // turntable shows it.
+  GyroConfig c = fast_gyro(RampReset::kBipolar);
+  c.crosstalk.source = CrosstalkSource::kDrive;
+  const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
+  const DeadbandResult injected = run_deadband(c, injected_over(c, 60.0 * derive(c).tau_s / c.crosstalk.k));
+  const bool missed = !injected.raw.found || std::abs(injected.upper_rad_per_s - h) > 0.25 * h ||
+                      std::abs(injected.lower_rad_per_s + h) > 0.25 * h;
+  EXPECT_TRUE(missed) << injected.lower_rad_per_s / h << " " << injected.upper_rad_per_s / h;
+  DeadbandOptions table;
+  table.method = DeadbandMethod::kTurntable;
+  table.table_rate_deg_per_s = 100.0;  // sweeps this band (36 deg/h) in seconds
+  table.span_deg = 360.0;
+  const DeadbandResult turned = run_deadband(c, table);
+  ASSERT_TRUE(turned.fit_ok);
+  EXPECT_NEAR(turned.upper_rad_per_s, h, 0.01 * h);
+  EXPECT_NEAR(turned.lower_rad_per_s, -h, 0.01 * h);
+}
+
+TEST(TurntableTest, ThePapersExperiment) {
+  // PHYSICS.md: 0.001 deg/s through east at 39.98 deg; static edges 577 s apart; the output reads zero for about
+  // 580 s and eq. 10 gives +-0.06 deg/h; the fit recovers the static edges +-0.0581 deg/h.
+  const GyroConfig c = load_gyro_config(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
+  DeadbandOptions o;
+  o.method = DeadbandMethod::kTurntable;
+  const DeadbandResult r = run_deadband(c, o);
+  const DerivedQuantities d = derive(c);
+  const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
+  const double sweep = kEarthRate_rad_per_s * std::cos(c.site.latitude_deg * kRadPerDeg) * 0.001 * kRadPerDeg;
+  EXPECT_NEAR(2.0 * h / sweep, 577.0, 1.0);
+  // The swept closed form of the zero-output time: the exit lags the static edge by T = tau/k (the plateau over the
+  // sweep rate); the entry waits, after the last reset at the edge, for the output to decay from h to the reading's
+  // limit |p| + max(4 sigma, |p|/10): t_in = T ln((h + |p|) / (2 |p| + |p|/10)).
+  const double t_lock = d.tau_s / c.crosstalk.k;
+  const double p = t_lock * sweep;
+  const double t_in = t_lock * std::log((h + p) / (2.1 * p));
+  const double expected = 2.0 * h / sweep + t_lock - t_in;
+  ASSERT_TRUE(r.raw.found);
+  EXPECT_NEAR(r.raw.end_s - r.raw.start_s, expected, 0.03 * expected);
+  EXPECT_NEAR(rad_per_s_to_deg_per_h(r.eq10_half_width_rad_per_s), 0.06, 0.003);
+  ASSERT_TRUE(r.fit_ok);
+  EXPECT_NEAR(r.upper_rad_per_s, h, 0.01 * h);
+  EXPECT_NEAR(r.lower_rad_per_s, -h, 0.01 * h);
+  EXPECT_NEAR(r.k_estimate, 1.6e-7, 0.016e-7);
+}
+
+TEST(InjectedSelfTest, ThePapersGyroSelfTestFindsTheTurntableBand) {
+  const GyroConfig c = load_gyro_config(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
+  const DeadbandResult r = run_deadband(c, DeadbandOptions{});
+  const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
+  EXPECT_NEAR(rad_per_s_to_deg_per_h(h), 0.0581, 0.0001);
+  ASSERT_TRUE(r.fit_ok);
+  EXPECT_NEAR(r.upper_rad_per_s, h, 0.01 * h);
+  EXPECT_NEAR(r.lower_rad_per_s, -h, 0.01 * h);
+  EXPECT_NEAR(r.gyro_time_s, 2400.0, 1.0);
+}
+
+TEST(RateProfiles, SweepStepsAndCsv) {
+  SweepRate s(-1.0, 3.0, 2.0);
+  EXPECT_DOUBLE_EQ(s.duration_s(), 2.0);
+  EXPECT_DOUBLE_EQ(s.at(0.5), 0.0);
+  EXPECT_DOUBLE_EQ(s.at(5.0), 3.0);
+  StepsRate st({{1.0, 5.0}, {2.0, -1.0}});
+  EXPECT_DOUBLE_EQ(st.at(0.5), 5.0);
+  EXPECT_DOUBLE_EQ(st.at(2.5), -1.0);
+  EXPECT_DOUBLE_EQ(st.at(10.0), -1.0);
+  EXPECT_THROW(StepsRate({}), InputError);
+  EXPECT_THROW(SweepRate(0.0, 1.0, 0.0), InputError);
+}
+
+}  // namespace
+}  // namespace foglab
