@@ -167,7 +167,9 @@ TEST_F(Cli, SampleEngineSimulateAndCharacterizeHaveTheSpecFields) {
   const RunResult s = run("simulate " + noisy + " --engine sample --rate 30 --duration 0.5 --json");
   ASSERT_EQ(s.status, 0) << s.err;
   const auto j = nlohmann::json::parse(s.out);
-  for (const char* key : {"mean_rate_deg_per_h", "duration_s", "steps", "resets", "locked"}) EXPECT_TRUE(j.contains(key));
+  for (const char* key : {"mean_rate_deg_per_h", "duration_s", "steps", "resets", "locked"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
   EXPECT_EQ(j["engine"], "sample");
   EXPECT_NEAR(j["mean_rate_deg_per_h"].get<double>(), 30.0, 0.4);
   EXPECT_FALSE(j["locked"].get<bool>());

@@ -127,9 +127,9 @@ TEST(SampleEngineCrosstalk, RandomWalkModulationDecorrelatesAndFourStateDoesNot)
   EXPECT_NEAR(peak_to_peak(four.error_rad) / square, 1.0, 0.05);
   EXPECT_NEAR(slope(four) / -k, 1.0, 0.05);
   // Random walk: E[r_n (phi_m,n - phi_m,o)] = 0, so the R-linear part averages out; the per-slot residual is of the
-  // order of 3 pi k |R| and averages as 1 / sqrt(taus).
+  // order of 3 pi k |R| and averages as 1 / sqrt(taus): 2e5 slots leave about 1% of the square p-p.
   c.sample.modulation = Modulation::kRandomWalk;
-  const Characterization walk = characterize(c, EngineKind::kSample, {.points = 16, .taus_per_point = 60000});
+  const Characterization walk = characterize(c, EngineKind::kSample, {.points = 16, .taus_per_point = 200000});
   EXPECT_LT(peak_to_peak(walk.error_rad), 0.02 * square);
 }
 
@@ -140,14 +140,15 @@ TEST(SampleEngineCrosstalk, PhaseDomainModelsRunAsAnEquivalentError) {
   c.crosstalk.k = 1e-3;
   const Characterization s = characterize(c, EngineKind::kSample, {.points = 16, .taus_per_point = 4});
   const Characterization p = characterize(c, EngineKind::kPhase, {.points = 16, .taus_per_point = 4});
-  for (std::size_t i = 0; i < s.error_rad.size(); ++i) EXPECT_NEAR(s.error_rad[i], p.error_rad[i], 2.0 * quantum_rad(c));
+  for (std::size_t i = 0; i < s.error_rad.size(); ++i) {
+    EXPECT_NEAR(s.error_rad[i], p.error_rad[i], 2.0 * quantum_rad(c));
+  }
   const auto theory = lock_interval_phase(c);
   EXPECT_NEAR(p.predicted_phase.upper_rad, theory->upper_rad, 2.0 * kTwoPi / 16 * c.crosstalk.k);
 }
 
 // Steady-state mean feedback phase over whole reset cycles.
 double measured_phase(SampleEngine& e, int cycles, double period_taus) {
-  const auto block = static_cast<std::int64_t>(std::max(1.0, 0.02 * period_taus));
   auto to_reset = [&] {
     const std::int64_t r = e.total_resets();
     for (int i = 0; i < 100000 && e.total_resets() == r; ++i) e.advance(1);
@@ -160,7 +161,6 @@ double measured_phase(SampleEngine& e, int cycles, double period_taus) {
     e.advance(static_cast<std::int64_t>(0.8 * period_taus));
     to_reset();
   }
-  (void)block;
   return -(e.unwrapped_ramp_rad() - u0) / static_cast<double>(e.steps() - n0);
 }
 

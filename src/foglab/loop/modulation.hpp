@@ -25,17 +25,20 @@ struct ModulationSlot {
   std::array<std::int64_t, 2> code{};     // phi_m per segment, DAC codes
   std::array<int, 2> rate_ref{};          // r per segment
   std::array<int, 2> state{};             // four-state: j per segment
-  int wraps = 0;                          // random-walk: 2 pi wraps of phi_m into [0, 2 pi) this slot (-1: the code dropped)
+  int wraps = 0;  // random-walk: 2 pi wraps of phi_m into [0, 2 pi) this slot (-1: the code dropped)
 };
+
+// pi/4 in DAC codes, 2^(N-3), for N >= 3 ramp bits.
+inline std::int64_t eighth_of_two_pi_codes(int ramp_bits) {
+  if (ramp_bits < 3) throw InputError("modulation: ramp_bits must be >= 3");
+  return std::int64_t{1} << (ramp_bits - 3);
+}
 
 struct SquareModulation final {
   struct Params {
     int ramp_bits = 15;
   };
-  explicit SquareModulation(Params p) : params(p) {
-    if (p.ramp_bits < 3) throw InputError("modulation: ramp_bits must be >= 3");
-    eighth = std::int64_t{1} << (p.ramp_bits - 3);
-  }
+  explicit SquareModulation(Params p) : params(p), eighth(eighth_of_two_pi_codes(p.ramp_bits)) {}
   void reset() { n = 0; }
   ModulationSlot step() {
     ModulationSlot s;
@@ -58,10 +61,7 @@ struct FourStateModulation final {
   static constexpr std::array<int, 4> kRateRef{-1, 1, 1, -1};
   static constexpr std::array<int, 4> kGainRef{1, -1, 1, -1};
 
-  explicit FourStateModulation(Params p) : params(p) {
-    if (p.ramp_bits < 3) throw InputError("modulation: ramp_bits must be >= 3");
-    eighth = std::int64_t{1} << (p.ramp_bits - 3);
-  }
+  explicit FourStateModulation(Params p) : params(p), eighth(eighth_of_two_pi_codes(p.ramp_bits)) {}
   void reset() { n = 0; }
   ModulationSlot step() {
     ModulationSlot s;
@@ -88,10 +88,8 @@ struct RandomWalkModulation final {
   };
   static constexpr std::uint64_t kStreamId = 3;
 
-  explicit RandomWalkModulation(Params p) : params(p), rng(p.seed, kStreamId) {
-    if (p.ramp_bits < 3) throw InputError("modulation: ramp_bits must be >= 3");
-    quarter = std::int64_t{1} << (p.ramp_bits - 2);
-  }
+  explicit RandomWalkModulation(Params p)
+      : params(p), rng(p.seed, kStreamId), quarter(2 * eighth_of_two_pi_codes(p.ramp_bits)) {}
   void reset() {
     rng = Xoshiro256pp(params.seed, kStreamId);
     level = 0;

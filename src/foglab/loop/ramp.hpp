@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <variant>
 
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/core/error.hpp"
@@ -62,6 +63,19 @@ struct RampAccumulator final {
   int shift;
   std::int64_t ramp = 0;  // R, register units
 };
+
+// Any of the three architectures, chosen once per run and visited once per block.
+using AnyRampAccumulator = std::variant<RampAccumulator<RampReset::kWrap>, RampAccumulator<RampReset::kCentered>,
+                                        RampAccumulator<RampReset::kBipolar>>;
+
+inline AnyRampAccumulator make_ramp_accumulator(RampReset a, int dac_bits) {
+  switch (a) {
+    case RampReset::kWrap: return RampAccumulator<RampReset::kWrap>({dac_bits});
+    case RampReset::kCentered: return RampAccumulator<RampReset::kCentered>({dac_bits});
+    case RampReset::kBipolar: break;
+  }
+  return RampAccumulator<RampReset::kBipolar>({dac_bits});
+}
 
 // The lowest and highest ramp phase the architecture allows, rad.
 inline double ramp_range_min_rad(RampReset a) { return a == RampReset::kWrap ? 0.0 : (a == RampReset::kCentered ? -kPi : -kTwoPi); }

@@ -12,15 +12,6 @@
 namespace foglab {
 namespace {
 
-PhaseEngine::Ramp make_ramp(const GyroConfig& c) {
-  switch (c.loop.ramp_reset) {
-    case RampReset::kWrap: return RampAccumulator<RampReset::kWrap>({c.loop.ramp_bits});
-    case RampReset::kCentered: return RampAccumulator<RampReset::kCentered>({c.loop.ramp_bits});
-    case RampReset::kBipolar: break;
-  }
-  return RampAccumulator<RampReset::kBipolar>({c.loop.ramp_bits});
-}
-
 SampleEngine::Modulator make_modulator(const GyroConfig& c) {
   const int n = c.loop.ramp_bits;
   switch (c.sample.modulation) {
@@ -81,7 +72,7 @@ SampleEngine::SampleEngine(const GyroConfig& config, RateSourcePtr applied_rate,
       crosstalk_from_drive_(config.crosstalk.source == CrosstalkSource::kDrive),
       rad_per_v_(kPi / config.sample.v_pi_v),
       noise_(static_cast<std::uint64_t>(config.noise.seed), /*stream_id=*/2),
-      ramp_(make_ramp(config)),
+      ramp_(make_ramp_accumulator(config.loop.ramp_reset, config.loop.ramp_bits)),
       modulation_(make_modulator(config)),
       dac_({.ramp_bits = config.loop.ramp_bits,
             .bits = config.loop.ramp_bits + 2,

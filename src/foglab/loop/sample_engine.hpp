@@ -7,14 +7,15 @@
 //              J_n = 2 pi wraps of the DAC step (DacStep: the ideal DAC's wrap into +-pi), for the gain loop
 //   per sample v_fb    = FeedbackDac.step()                                  N bits, settling, glitch, trim
 //              v_drive = DriveAdder.step(v_fb, v_injected)                   the adder; v_injected = 0 (no injector)
-//              u       = Interferometer.step(pi / Vpi v_drive, phi_s)       U0 (1 + cos(phi_s + phi_PM - phi_PM(t - tau)))
+//              u       = Interferometer.step(pi / Vpi v_drive, phi_s)       U0 (1 + cos(phi_s + phi_PM - phi_PM,-tau))
 //              u       = FrontEnd.step(u)                                    AC coupling, anti-alias low-pass
 //              u      += CircuitCrosstalk.step(v_fb or v_drive)              gamma (h*V) + beta (h*V^2)
 //              u      += noise (sigma_u per sample, plant/detector_noise.hpp)
 //              code    = Adc.step(u);  S += code for the samples after the first N_skip of the segment
 //   end of slot d_n = demodulator(S) (+ the phase-domain e(c) for model linear / sine / table), register units
-//              w = J_n + J_{n-1}: d_n holds a slot with a 2 pi jump. Such a d_n feeds the gain loop (square, random-walk)
-//              and the first loop holds for it; four-state feeds the gain loop its continuous gain signal every slot
+//              w = J_n + J_{n-1}: d_n holds a slot with a 2 pi jump. Such a d_n feeds the gain loop (square,
+//              random-walk) and the first loop holds for it; four-state feeds the gain loop its continuous gain
+//              signal every slot
 //              step_{n+1} = FirstLoop.step(w ? 0 : d_n) (RateIntegrator, optional PI);  R_{n+1} = reset(R_n + step)
 //
 // The ramp and rate registers are the phase engine's kernels (RampAccumulator, RateIntegrator, DacStep); the output
@@ -64,7 +65,7 @@ struct OpenLoopResult {
 
 class SampleEngine {
  public:
-  using Ramp = PhaseEngine::Ramp;
+  using Ramp = AnyRampAccumulator;  // the same type as PhaseEngine::Ramp
   using Modulator = std::variant<SquareModulation, FourStateModulation, RandomWalkModulation>;
 
   SampleEngine(const GyroConfig& config, RateSourcePtr applied_rate, SampleEngineOptions options = {});

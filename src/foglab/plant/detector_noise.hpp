@@ -1,5 +1,6 @@
 // White detection noise at sample level (PHYSICS.md section 6). One-sided phase-noise PSD S_phi (rad^2/Hz):
-//   physics:     S_phi = 2 q / (R P) + 1 / Delta_nu + (4 k_B T / R_f + i_n^2) / (R P)^2,  Delta_nu = c Delta_lambda / lambda^2
+//   physics:     S_phi = 2 q / (R P) + 1 / Delta_nu + (4 k_B T / R_f + i_n^2) / (R P)^2,
+//                Delta_nu = c Delta_lambda / lambda^2
 //                (shot, RIN of a broadband source, transimpedance thermal and amplifier noise; P the detector power at
 //                 the bias point, R the responsivity)
 //   target ARW N (rad/sqrt(s)):  S_phi = 2 duty (N K_s)^2,  i.e.  N = sqrt(S_phi / (2 duty)) / K_s

@@ -2,7 +2,7 @@
 // with headroom for ramp plus modulation) becomes the voltage
 //   V_target = c V_lsb g,   V_lsb = V_2pi / 2^N = 2 Vpi / 2^N,   g = (1 + gain_error)(1 + trim)
 // set_code(c) latches a new code at an edge; then one step() per ADC sample gives
-//   v_i = v_{i-1} + a (V_target - v_{i-1}),  a = 1 - exp(-dt / tau_dac)   (a = 1: ideal, V_target from the edge on)
+//   v_i = v_{i-1} + a (V_target - v_{i-1}),  a = 1 - exp(-dt / tau_dac)  (a = 1: ideal, V_target from the edge)
 //   plus, in the first sample after a code change, a glitch of area G w / dt with w = ((c XOR c_prev) mod 2^B)/(2^B - 1)
 //   the significance-weighted share of toggled bits (B bits): a full major carry gives G, an LSB toggle G / (2^B - 1).
 // trim is written by the gain loop. Initial state: c = 0, v = 0.
