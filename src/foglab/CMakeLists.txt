@@ -14,6 +14,7 @@ foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_terms.cpp analysis/block_average.cpp
+                 analysis/integrated_angle.cpp
                  analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/swept_fit.cpp

@@ -53,6 +53,10 @@ std::vector<std::int64_t> cluster_sizes_for_taus(std::span<const double> taus_s,
   return {out.begin(), out.end()};
 }
 
+// Compiled for AVX2 and plain x86-64, chosen at load time (the sum is the same in both: four fixed partial sums).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 double overlapping_allan_variance(std::span<const double> x, std::int64_t m) {
   const auto n = static_cast<std::int64_t>(x.size());
   const std::int64_t terms = n - 2 * m;

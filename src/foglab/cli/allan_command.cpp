@@ -162,16 +162,21 @@ int run_allan(const AllanOptions& o) {
   OpenedLog log = open_rate_log(o.log, /*want_applied=*/false);
   const std::size_t nrates = log.rate_columns.size();
   std::vector<IntegratedAngle> angles(nrates);
+  for (auto& a : angles) a.reserve(log.reader->rows_hint());
   std::optional<TimestampCheck> check;
   if (log.time_column) check.emplace(o.log.path, log.reader->columns()[*log.time_column], log.nominal_interval_s);
   const std::size_t width = log.reader->selected().size();
   std::vector<double> block(width * 16384);
   while (const std::size_t rows = log.reader->read(block)) {
-    for (std::size_t r = 0; r < rows; ++r) {
-      const double* row = block.data() + r * width;
-      if (check) check->add(row[width - 1], log.reader->line_of(r));
-      for (std::size_t c = 0; c < nrates; ++c) angles[c].add(row[c] * log.to_deg_per_h);
+    if (check) {
+      for (std::size_t r = 0; r < rows; ++r) check->add(block[r * width + width - 1], log.reader->line_of(r));
     }
+    if (log.to_deg_per_h != 1.0) {
+      for (std::size_t r = 0; r < rows; ++r) {
+        for (std::size_t c = 0; c < nrates; ++c) block[r * width + c] *= log.to_deg_per_h;
+      }
+    }
+    for (std::size_t c = 0; c < nrates; ++c) angles[c].add_strided(block.data() + c, rows, width);
   }
   double tau0 = log.nominal_interval_s;
   std::optional<TimestampReport> report;

@@ -39,8 +39,11 @@ class LogReader {
   // out.size() / selected().size() rows. Returns the number of rows filled; 0 once the file is exhausted.
   virtual std::size_t read(std::span<double> out) = 0;
 
+  // The number of rows when the format states it (.npy), for reserving memory; 0 when unknown.
+  virtual std::size_t rows_hint() const { return 0; }
+
   // The file line (.npy: record number) of row `r` of the last block read().
-  long line_of(std::size_t r) const { return r < row_lines_.size() ? row_lines_[r] : 0; }
+  virtual long line_of(std::size_t r) const { return r < row_lines_.size() ? row_lines_[r] : 0; }
 
  protected:
   explicit LogReader(std::string path) : path_(std::move(path)) {}

@@ -198,10 +198,13 @@ class NpyLogReader final : public LogReader {
     if (file_) std::fclose(file_);
   }
 
+  std::size_t rows_hint() const override { return rows_; }
+  // Record numbers are implicit: the last block began at record block_start_ + 1.
+  long line_of(std::size_t r) const override { return static_cast<long>(block_start_ + r + 1); }
+
   std::size_t read(std::span<double> out) override {
     const std::size_t width = selected_.size();
     const std::size_t rows = std::min(out.size() / width, rows_ - done_);
-    row_lines_.clear();
     if (rows == 0) return 0;
     buffer_.resize(rows * record_size_);
     if (std::fread(buffer_.data(), record_size_, rows, file_) != rows) {
@@ -218,8 +221,7 @@ class NpyLogReader final : public LogReader {
         out[r * width + c] = v;
       }
     }
-    row_lines_.resize(rows);
-    for (std::size_t r = 0; r < rows; ++r) row_lines_[r] = static_cast<long>(done_ + r + 1);
+    block_start_ = done_;
     done_ += rows;
     return rows;
   }
@@ -283,6 +285,7 @@ class NpyLogReader final : public LogReader {
   std::size_t data_offset_ = 0;
   std::size_t rows_ = 0;
   std::size_t done_ = 0;
+  std::size_t block_start_ = 0;
   std::vector<unsigned char> buffer_;
 };
 

@@ -14,7 +14,7 @@ TimestampCheck::TimestampCheck(std::string path, std::string column, double nomi
   r_.reference_interval_s = nominal_interval_s;
 }
 
-void TimestampCheck::add(double t, long line) {
+void TimestampCheck::add_slow(double t, long line) {
   if (r_.samples == 0) {
     r_.first_s = t;
   } else {
@@ -23,10 +23,10 @@ void TimestampCheck::add(double t, long line) {
       throw InputError(located_message(path_, line, column_,
                                        fmt::format("time is not increasing ({:.17g} s after {:.17g} s)", t, previous_)));
     }
-    ++intervals_;
-    const double delta = dt - mean_;
-    mean_ += delta / static_cast<double>(intervals_);
-    m2_ += delta * (dt - mean_);
+    if (intervals_++ == 0) shift_ = dt;
+    const double delta = dt - shift_;
+    sum_ += delta;
+    sum2_ += delta * delta;
     r_.min_interval_s = intervals_ == 1 ? dt : std::min(r_.min_interval_s, dt);
     r_.max_interval_s = std::max(r_.max_interval_s, dt);
     if (r_.reference_interval_s > 0.0) {
@@ -69,7 +69,9 @@ TimestampReport TimestampCheck::report() const {
   }
   if (intervals_ > 0) {
     out.mean_interval_s = (out.last_s - out.first_s) / static_cast<double>(intervals_);
-    out.jitter_rms_s = std::sqrt(m2_ / static_cast<double>(intervals_));
+    const double n = static_cast<double>(intervals_);
+    const double mean = sum_ / n;
+    out.jitter_rms_s = std::sqrt(std::max(0.0, sum2_ / n - mean * mean));
   }
   return out;
 }

@@ -33,10 +33,27 @@ class TimestampCheck {
   // nominal_interval_s = 0: unknown, estimated from the data.
   TimestampCheck(std::string path, std::string column, double nominal_interval_s = 0.0);
 
-  void add(double t_s, long line);
+  void add(double t_s, long line) {
+    // The common case inline: increasing, reference known, no gap.
+    const double dt = t_s - previous_;
+    if (r_.samples > 1 && dt > 0.0 && r_.reference_interval_s > 0.0 && dt <= kGapFactor * r_.reference_interval_s) {
+      const double delta = dt - shift_;
+      sum_ += delta;
+      sum2_ += delta * delta;
+      ++intervals_;
+      r_.min_interval_s = dt < r_.min_interval_s ? dt : r_.min_interval_s;
+      r_.max_interval_s = dt > r_.max_interval_s ? dt : r_.max_interval_s;
+      previous_ = t_s;
+      r_.last_s = t_s;
+      ++r_.samples;
+      return;
+    }
+    add_slow(t_s, line);
+  }
   TimestampReport report() const;
 
  private:
+  void add_slow(double t_s, long line);
   void count_gap(double dt, long line);
   void fix_reference();
 
@@ -44,10 +61,11 @@ class TimestampCheck {
   std::string column_;
   TimestampReport r_;
   double previous_ = 0.0;
-  // Welford on the intervals.
+  // Sums of the intervals less the first one (shifted sums keep their digits, and cost no division per sample).
   std::int64_t intervals_ = 0;
-  double mean_ = 0.0;
-  double m2_ = 0.0;
+  double shift_ = 0.0;
+  double sum_ = 0.0;
+  double sum2_ = 0.0;
   std::vector<std::pair<double, long>> early_;  // intervals seen before the reference was known
 };
 
