@@ -62,7 +62,7 @@ void BM_BareLoop(benchmark::State& state) {
   std::int64_t s = 0;
   std::int64_t prev = 0;
   std::int64_t resets = 0;
-  __extension__ __int128 sum = 0;
+  std::int64_t sum = 0;  // per run of 2048 steps, as the engine keeps it
   for (auto _ : state) {
     for (std::int64_t block = 0; block < kSteps / 2048; ++block) {
       for (std::size_t i = 0; i < 2048; ++i) {

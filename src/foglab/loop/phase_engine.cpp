@@ -20,6 +20,15 @@ PhaseEngine::Ramp make_ramp(const GyroConfig& c) {
   return RampAccumulator<RampReset::kBipolar>({c.loop.ramp_bits});
 }
 
+// The engine's registers hold |phi_s| up to 16 pi per transit time (the closed loop itself is unambiguous only
+// below pi); beyond that the input is no rate a gyro can see.
+void check_phase(double phi_s_rad) {
+  if (!(std::abs(phi_s_rad) <= 16.0 * kPi)) {
+    throw InputError("the input rate's Sagnac phase (" + std::to_string(phi_s_rad) +
+                     " rad per transit time) is beyond the phase engine's range of 16 pi");
+  }
+}
+
 }  // namespace
 
 PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, PhaseEngineOptions options)
@@ -83,7 +92,8 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   const std::int64_t base = affine_base_units_;
   const std::int64_t slope_q = affine_slope_q_;
   std::int64_t slope_acc = 0;
-  int128 sum_s = 0;
+  // |s| < 2^52 (run() keeps |phi_s| below 16 pi), so a block's sum of at most 2^11 steps fits in 64 bits.
+  std::int64_t sum_s = 0;
   std::int64_t resets = 0;
   std::int64_t net = 0;
   for (std::int64_t i = 0; i < count; ++i) {
@@ -141,6 +151,8 @@ void PhaseEngine::run(std::int64_t steps) {
     const bool affine = noise_sigma_units_ == 0.0 && source_->affine(time_s(), derived_.tau_s, rate0, slope);
     if (affine) {
       rate0 += earth_rate_rad_per_s_;
+      check_phase(rate0 * derived_.sagnac_scale_s);
+      check_phase((rate0 + slope * dn) * derived_.sagnac_scale_s);
       affine_base_units_ = std::llrint(rate0 * ks_units);
       affine_slope_q_ = std::llrint(slope * ks_units * 0x1.0p32);
       period_sum_input_ += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
@@ -148,11 +160,14 @@ void PhaseEngine::run(std::int64_t steps) {
       std::span<double> rates(rate_buffer_.data(), un);
       source_->sample(time_s(), derived_.tau_s, rates);
       double input_sum = 0.0;
+      double max_abs = 0.0;
       for (std::size_t i = 0; i < un; ++i) {
         const double omega = rates[i] + earth_rate_rad_per_s_;
         input_sum += omega;
+        max_abs = std::max(max_abs, std::abs(omega));
         drive_buffer_[i] = std::llrint(omega * ks_units);
       }
+      check_phase(max_abs * derived_.sagnac_scale_s);
       if (noise_sigma_units_ > 0.0) {
         std::span<double> w(noise_buffer_.data(), un);
         noise_.fill(w, noise_sigma_units_);
