@@ -119,5 +119,34 @@ TEST(AnalyzeSweep, FitReturnsTheSimulationsOwnBand) {
               0.01 * d.tau_s / config.crosstalk.k * sweep + 4.0 * z["plateau_se_deg_per_h"].get<double>());
 }
 
+// The same through the simulator's own command: `foglab deadband --out` writes the trace, `foglab analyze` reads it.
+// Sweep -100 .. 100 deg/h at 4 (deg/h)/s; same gyro and tolerance budget as above.
+TEST(AnalyzeSweep, DeadbandTraceGivesBackItsBand) {
+  const GyroConfig config = sweep_gyro();
+  const DerivedQuantities d = derive(config);
+  const auto band = lock_interval_rate_rad_per_s(config);
+  ASSERT_TRUE(band.has_value());
+  const double lower = rad_per_s_to_deg_per_h(band->lower_rad);
+  const double upper = rad_per_s_to_deg_per_h(band->upper_rad);
+  const double h = 0.5 * (upper - lower);
+  testing::TempDir dir;
+  const std::string toml = dir.write("k.toml",
+                                     "name = \"k1e-4\"\n[optics]\ncoil_length_m = 2200.0\ncoil_diameter_m = 0.120\n"
+                                     "wavelength_nm = 1550.0\ngroup_index = 1.468\n[loop]\nramp_bits = 15\n"
+                                     "ramp_reset = \"bipolar\"\ngain = 0.25\noutput_rate_hz = 100.0\n[crosstalk]\n"
+                                     "model = \"linear\"\nk = 1e-4\n[mount]\naxis_azimuth_deg = 90.0\n");
+  const std::string trace = dir.path("db.csv");
+  const CliResult sim = run_cli("deadband " + toml + " --method injected --from -100 --to 100 --sweep-rate 4 --out " +
+                                trace + " --json --no-points");
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const CliResult r = run_cli("analyze " + trace + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const double sweep = 4.0;
+  const double model_error = 3.0 * config.crosstalk.k / config.loop.gain * h + d.tau_s * sweep / config.loop.gain;
+  EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), lower, 4.0 * j["lower_sigma_deg_per_h"].get<double>() + model_error);
+  EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), upper, 4.0 * j["upper_sigma_deg_per_h"].get<double>() + model_error);
+}
+
 }  // namespace
 }  // namespace foglab

@@ -147,8 +147,6 @@ int run_analyze(const AnalyzeOptions& o) {
     // Seeds: the exit edge is where the lock broke less the lag of u behind -Omega_in (the plateau); the entry edge
     // is near the applied rate of the last reset before lock (the reset period diverges at the edge).
     const double sign = zone->sweep_rate_per_s >= 0.0 ? 1.0 : -1.0;
-    const SweepStart start = find_sweep_start(s.output, blocks[zone->first_block].first,
-                                              0.5 * (zone->upper - zone->lower), sign);
     double exit_edge = (sign > 0.0 ? zone->upper : zone->lower) - zone->plateau;
     double entry_edge = sign > 0.0 ? zone->lower : zone->upper;
     const SweepStart last = find_sweep_start(s.output, blocks[zone->first_block].first,
@@ -164,11 +162,17 @@ int run_analyze(const AnalyzeOptions& o) {
     guess.time_constant_s = tc > 0.0 && tc < duration ? tc : std::max(duration / 50.0, 1e-6);
     const std::size_t end =
         find_sweep_end(s.output, blocks[zone->first_block + zone->blocks - 1].first + block_size - 1, guess.span, sign);
-    if (start.first_sample + 10 <= end) {
-      // Far blocks of ~20 T hold >= 10 reset periods down to 1.3 half-widths from a bipolar band.
-      const double period = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
-      const auto far_block = static_cast<std::size_t>(std::max(1.0, std::round(20.0 * guess.time_constant_s / period)));
-      fit = fit_swept_lock(s.time_s, s.applied, s.output, arch, guess, start, end, far_block);
+    // Far blocks of ~20 T hold >= 10 reset periods down to 1.3 half-widths from a bipolar band.
+    const double period = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
+    const auto far_block = static_cast<std::size_t>(std::max(1.0, std::round(20.0 * guess.time_constant_s / period)));
+    // Start after the third-, second- or last reset before lock: the earlier, the more the entry edge is measured,
+    // but the more the sawtooth's phase can trap the fit. Keep the one whose window fits best.
+    for (int resets = 3; resets >= 1; --resets) {
+      const SweepStart start = find_sweep_start(s.output, blocks[zone->first_block].first, guess.span, sign, resets);
+      if (start.first_sample + 10 > end) continue;
+      SweptLockFit f = fit_swept_lock(s.time_s, s.applied, s.output, arch, guess, start, end, far_block);
+      if (!fit || f.residual_rms < fit->residual_rms) fit = f;
+      if (!start.after_reset) break;
     }
   }
   // Without a band: the straight line output = (1 + eps)(applied + bias).
