@@ -131,11 +131,11 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
     injector_ = injector;
     injector_dac_ = injector_dac;
     injector_phase_units_ = injector_phase;
-    period_injected_steps_ += injected_steps;
+    period_.injected_steps += injected_steps;
   }
-  period_sum_s_ += sum_s;
-  period_resets_ += resets;
-  period_net_resets_ += net;
+  period_.sum_s += sum_s;
+  period_.resets += resets;
+  period_.net_resets += net;
   total_resets_ += resets;
   net_resets_ += net;
 }
@@ -155,7 +155,7 @@ void PhaseEngine::run(std::int64_t steps) {
       check_phase((rate0 + slope * dn) * derived_.sagnac_scale_s);
       affine_base_units_ = std::llrint(rate0 * ks_units);
       affine_slope_q_ = std::llrint(slope * ks_units * 0x1.0p32);
-      period_sum_input_ += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
+      period_.sum_input_rad_per_s += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
     } else {
       std::span<double> rates(rate_buffer_.data(), un);
       source_->sample(time_s(), derived_.tau_s, rates);
@@ -173,7 +173,7 @@ void PhaseEngine::run(std::int64_t steps) {
         noise_.fill(w, noise_sigma_units_);
         for (std::size_t i = 0; i < un; ++i) drive_buffer_[i] += std::llrint(w[i]);
       }
-      period_sum_input_ += input_sum;
+      period_.sum_input_rad_per_s += input_sum;
     }
     if (injected_) {
       double omega = 0.0;
@@ -193,7 +193,7 @@ void PhaseEngine::run(std::int64_t steps) {
           }
         },
         ramp_);
-    period_steps_ += n;
+    period_.steps += n;
     step_ += n;
     steps -= n;
   }
@@ -205,23 +205,8 @@ void PhaseEngine::advance(std::int64_t steps) {
 }
 
 OutputSample PhaseEngine::next_output() {
-  run(derived_.steps_per_output - period_steps_ % derived_.steps_per_output);
-  OutputSample out;
-  const double n = static_cast<double>(period_steps_);
-  out.time_s = (static_cast<double>(step_) - 0.5 * n) * derived_.tau_s;
-  out.rate_rad_per_s = -units_to_phase(period_sum_s_) / (n * derived_.sagnac_scale_s);
-  out.input_rad_per_s = period_sum_input_ / n;
-  out.injected_rad_per_s = static_cast<double>(period_injected_steps_) * derived_.lsb_rate_rad_per_s / n;
-  out.ramp_phase_rad = ramp_phase_rad();
-  out.resets = period_resets_;
-  out.net_resets = period_net_resets_;
-  period_steps_ = 0;
-  period_sum_s_ = 0;
-  period_sum_input_ = 0.0;
-  period_resets_ = 0;
-  period_net_resets_ = 0;
-  period_injected_steps_ = 0;
-  return out;
+  run(period_.remaining(derived_.steps_per_output));
+  return period_.take(step_, derived_, ramp_phase_rad());
 }
 
 }  // namespace foglab

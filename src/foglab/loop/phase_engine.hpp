@@ -29,6 +29,7 @@
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/core/rng.hpp"
 #include "foglab/loop/dac_step.hpp"
+#include "foglab/loop/output_period.hpp"
 #include "foglab/loop/phase_units.hpp"
 #include "foglab/loop/ramp.hpp"
 #include "foglab/loop/rate_integrator.hpp"
@@ -44,17 +45,6 @@ struct PhaseEngineOptions {
   bool include_earth_rate = true;
   // The simulated rate the injector applies (rad/s, nominal: as if its gain were exact); none when null.
   RateSourcePtr injected_rate;
-};
-
-// One decimated output sample.
-struct OutputSample {
-  double time_s = 0.0;            // centre of the output period
-  double rate_rad_per_s = 0.0;    // gyro output, -(mean feedback step) / K_s
-  double input_rad_per_s = 0.0;   // mean true input rate (applied + earth) over the period
-  double injected_rad_per_s = 0.0;  // mean nominal injected rate: injector steps x Omega_LSB / steps
-  double ramp_phase_rad = 0.0;    // R at the end of the period
-  std::int64_t resets = 0;        // 2 pi resets during the period
-  std::int64_t net_resets = 0;    // the same with sign (+1: ramp dropped by 2 pi)
 };
 
 class PhaseEngine {
@@ -109,18 +99,12 @@ class PhaseEngine {
   std::int64_t injector_phase_units_ = 0;      // g j LSB, the injector's drive phase
   std::int64_t injector_crosstalk_q_ = 0;      // round(k_inj 2^32)
   bool drive_crosstalk_ = false;               // e at c + j
-  std::int64_t period_injected_steps_ = 0;
 
   std::int64_t step_ = 0;
   std::int64_t total_resets_ = 0;
   std::int64_t net_resets_ = 0;
 
-  // Current output period.
-  std::int64_t period_steps_ = 0;
-  int128 period_sum_s_ = 0;
-  double period_sum_input_ = 0.0;
-  std::int64_t period_resets_ = 0;
-  std::int64_t period_net_resets_ = 0;
+  OutputPeriod period_;  // the current output period
 
   std::int64_t affine_base_units_ = 0;
   std::int64_t affine_slope_q_ = 0;  // register units per step, 32 fractional bits

@@ -202,9 +202,9 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
     }
     const std::int64_t s = first_loop_.step(w != 0 ? 0 : d);
     const std::int64_t jump = ramp.step(s);
-    period_sum_s_ += s;
-    period_resets_ += (jump != 0);
-    period_net_resets_ += jump;
+    period_.sum_s += s;
+    period_.resets += (jump != 0);
+    period_.net_resets += jump;
     total_resets_ += (jump != 0);
     net_resets_ += jump;
   }
@@ -229,8 +229,8 @@ void SampleEngine::run(std::int64_t steps, bool open) {
     }
     std::visit([&](auto& r, auto& m) { kernel(r, m, n, open); }, ramp_, modulation_);
     if (!open) {
-      period_sum_input_ += input_sum;
-      period_steps_ += n;
+      period_.sum_input_rad_per_s += input_sum;
+      period_.steps += n;
     }
     step_ += n;
     steps -= n;
@@ -243,21 +243,8 @@ void SampleEngine::advance(std::int64_t steps) {
 }
 
 OutputSample SampleEngine::next_output() {
-  run(derived_.steps_per_output - period_steps_ % derived_.steps_per_output, false);
-  OutputSample out;
-  const double n = static_cast<double>(period_steps_);
-  out.time_s = (static_cast<double>(step_) - 0.5 * n) * derived_.tau_s;
-  out.rate_rad_per_s = -units_to_phase(period_sum_s_) / (n * derived_.sagnac_scale_s);
-  out.input_rad_per_s = period_sum_input_ / n;
-  out.ramp_phase_rad = ramp_phase_rad();
-  out.resets = period_resets_;
-  out.net_resets = period_net_resets_;
-  period_steps_ = 0;
-  period_sum_s_ = 0;
-  period_sum_input_ = 0.0;
-  period_resets_ = 0;
-  period_net_resets_ = 0;
-  return out;
+  run(period_.remaining(derived_.steps_per_output), false);
+  return period_.take(step_, derived_, ramp_phase_rad());
 }
 
 OpenLoopResult SampleEngine::open_loop(double ramp_phase_rad, std::int64_t settle_taus, std::int64_t taus) {

@@ -39,6 +39,7 @@
 #include "foglab/loop/first_loop.hpp"
 #include "foglab/loop/gain_loop.hpp"
 #include "foglab/loop/modulation.hpp"
+#include "foglab/loop/output_period.hpp"
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/ramp.hpp"
 #include "foglab/plant/adc.hpp"
@@ -134,11 +135,7 @@ class SampleEngine {
   std::int64_t total_resets_ = 0;
   std::int64_t net_resets_ = 0;
 
-  std::int64_t period_steps_ = 0;
-  int128 period_sum_s_ = 0;
-  double period_sum_input_ = 0.0;
-  std::int64_t period_resets_ = 0;
-  std::int64_t period_net_resets_ = 0;
+  OutputPeriod period_;  // the current output period
 
   int128 open_sum_error_ = 0;
   int128 open_sum_gain_ = 0;

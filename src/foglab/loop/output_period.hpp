@@ -1,0 +1,51 @@
+// Decimation of the loop into output samples, shared by both engines. Over an output period of M transit times the
+// gyro reports the mean feedback step as a rate, Omega_out = -(sum of s) / (M K_s) (the net ramp travel over the
+// period), stamped at the period's centre, with the mean true input, the nominal injected rate (injector steps x
+// Omega_LSB / M), the ramp at the period's end and the resets counted during it.
+#pragma once
+
+#include <cstdint>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/loop/phase_units.hpp"
+
+namespace foglab {
+
+struct OutputSample {
+  double time_s = 0.0;              // centre of the output period
+  double rate_rad_per_s = 0.0;      // gyro output, -(mean feedback step) / K_s
+  double input_rad_per_s = 0.0;     // mean true input rate (applied + earth) over the period
+  double injected_rad_per_s = 0.0;  // mean nominal injected rate: injector steps x Omega_LSB / steps
+  double ramp_phase_rad = 0.0;      // R at the end of the period
+  std::int64_t resets = 0;          // 2 pi resets during the period
+  std::int64_t net_resets = 0;      // the same with sign (+1: ramp dropped by 2 pi)
+};
+
+struct OutputPeriod final {
+  std::int64_t steps = 0;
+  int128 sum_s = 0;  // register units
+  double sum_input_rad_per_s = 0.0;
+  std::int64_t resets = 0;
+  std::int64_t net_resets = 0;
+  std::int64_t injected_steps = 0;  // DAC LSB
+
+  // Steps still to run to complete the current period of `per_output` steps (a full period when none has run).
+  std::int64_t remaining(std::int64_t per_output) const { return per_output - steps % per_output; }
+
+  // The sample of the period ending at transit time `step_now`; starts the next period.
+  OutputSample take(std::int64_t step_now, const DerivedQuantities& d, double ramp_phase_rad) {
+    OutputSample out;
+    const double n = static_cast<double>(steps);
+    out.time_s = (static_cast<double>(step_now) - 0.5 * n) * d.tau_s;
+    out.rate_rad_per_s = -units_to_phase(sum_s) / (n * d.sagnac_scale_s);
+    out.input_rad_per_s = sum_input_rad_per_s / n;
+    out.injected_rad_per_s = static_cast<double>(injected_steps) * d.lsb_rate_rad_per_s / n;
+    out.ramp_phase_rad = ramp_phase_rad;
+    out.resets = resets;
+    out.net_resets = net_resets;
+    *this = OutputPeriod{};
+    return out;
+  }
+};
+
+}  // namespace foglab
