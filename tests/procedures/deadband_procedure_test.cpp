@@ -114,7 +114,9 @@ TEST(InjectedSelfTest, MisreportsCrosstalkFromTheSummedDrive) {
   // source = "drive": the loop locks the summed drive D = R_fb + R_inj, so the injected rate passes through the lock
   // (the feedback ramp just cancels the injector's) and the self-test misses the band, while the same gyro on a
   // turntable shows it.
-  GyroConfig c = fast_gyro(RampReset::kBipolar);
+  // k = 2e-5: a band of +-7.3 deg/h, inside the +-11.5 deg/h the earth gives a turntable at this latitude.
+  GyroConfig c = test::linear_gyro(2e-5, RampReset::kBipolar, 15);
+  c.loop.output_rate_hz = 4000.0;
   c.crosstalk.source = CrosstalkSource::kDrive;
   const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
   const DeadbandResult injected = run_deadband(c, injected_over(c, 60.0 * derive(c).tau_s / c.crosstalk.k));
@@ -123,8 +125,8 @@ TEST(InjectedSelfTest, MisreportsCrosstalkFromTheSummedDrive) {
   EXPECT_TRUE(missed) << injected.lower_rad_per_s / h << " " << injected.upper_rad_per_s / h;
   DeadbandOptions table;
   table.method = DeadbandMethod::kTurntable;
-  table.table_rate_deg_per_s = 100.0;  // sweeps this band (36 deg/h) in seconds
-  table.span_deg = 360.0;
+  table.table_rate_deg_per_s = 10.0;  // through east from 0 to 180 deg: +11.5 to -11.5 deg/h in 18 s
+  table.span_deg = 180.0;
   const DeadbandResult turned = run_deadband(c, table);
   ASSERT_TRUE(turned.fit_ok);
   EXPECT_NEAR(turned.upper_rad_per_s, h, 0.01 * h);

@@ -14,6 +14,7 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/quantity.hpp"
+#include "foglab/procedures/adaptive_edge_search.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
 
 namespace foglab::cli {
@@ -31,6 +32,7 @@ struct DeadbandCliOptions {
   double tilt_deg = 0.0;
   std::string block;
   std::string out;
+  std::string strategy = "linear";
   bool points = true;
 };
 
@@ -117,6 +119,48 @@ nlohmann::ordered_json to_json(const GyroConfig& c, const DeadbandResult& r, con
   return j;
 }
 
+// --strategy adaptive: the dwell search of procedures/adaptive_edge_search.hpp, beside the gyro time the linear
+// sweep needs for the same +-2 % with the model-free reading (its exit lags the edge by the plateau (tau/k) S, so
+// S <= 2 % h k / tau: 250 T for the default +-2.5 h span).
+int run_adaptive_cli(const GyroConfig& config, const DeadbandOptions& opt, bool json) {
+  const AdaptiveSearchResult a = run_adaptive_search(config, opt);
+  const double half = 0.5 * (a.upper_rad_per_s - a.lower_rad_per_s);
+  const double span = std::abs(opt.to_rad_per_s - opt.from_rad_per_s);
+  const double linear_time = span / (0.02 * half / a.time_constant_s);
+  nlohmann::ordered_json j;
+  j["method"] = "injected";
+  j["strategy"] = "adaptive";
+  j["lower_deg_per_h"] = dph(a.lower_rad_per_s);
+  j["upper_deg_per_h"] = dph(a.upper_rad_per_s);
+  j["half_width_deg_per_h"] = dph(half);
+  j["center_deg_per_h"] = dph(0.5 * (a.upper_rad_per_s + a.lower_rad_per_s));
+  j["half_width_source"] = "adaptive";
+  j["k_estimate"] = derive(config).tau_s / a.time_constant_s;
+  j["gyro_time_s"] = a.gyro_time_s;
+  j["linear_sweep_gyro_time_s"] = linear_time;
+  j["time_constant_s"] = a.time_constant_s;
+  j["lower_bracket_deg_per_h"] = {dph(a.lower_bracket_rad_per_s[0]), dph(a.lower_bracket_rad_per_s[1])};
+  j["upper_bracket_deg_per_h"] = {dph(a.upper_bracket_rad_per_s[0]), dph(a.upper_bracket_rad_per_s[1])};
+  nlohmann::ordered_json dwells = nlohmann::ordered_json::array();
+  for (const Dwell& d : a.dwells) {
+    dwells.push_back({{"input_deg_per_h", dph(d.input_rad_per_s)}, {"duration_s", d.duration_s}, {"reset", d.reset},
+                      {"reset_after_s", d.reset_after_s}, {"purpose", d.purpose}});
+  }
+  j["dwells"] = dwells;
+  if (json) {
+    print_json(j);
+    return 0;
+  }
+  std::cout << fmt::format(
+      "foglab deadband: {} by the injected method, adaptive edge search\n"
+      "  dead band                 [{:+.5f}, {:+.5f}] deg/h, half width {:.5f} deg/h (brackets +-2 %)\n"
+      "  time constant tau/k       {:.4g} s (k = {:.4g})\n"
+      "  gyro time                 {:.6g} s in {} dwells; a linear sweep reading +-2 % needs {:.6g} s\n",
+      config.name, j["lower_deg_per_h"].get<double>(), j["upper_deg_per_h"].get<double>(), dph(half),
+      a.time_constant_s, j["k_estimate"].get<double>(), a.gyro_time_s, a.dwells.size(), linear_time);
+  return 0;
+}
+
 int run_deadband_cli(const DeadbandCliOptions& o) {
   const GyroConfig config = load_gyro(o.common);
   const DerivedQuantities d = derive(config);
@@ -147,6 +191,10 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   }
   opt.trace_path = o.out;
   opt = with_defaults(config, opt);
+  if (o.strategy == "adaptive") {
+    if (opt.method != DeadbandMethod::kInjected) throw InputError("--strategy adaptive: needs --method injected");
+    return run_adaptive_cli(config, opt, o.common.json);
+  }
   const DeadbandResult r = run_deadband(config, opt);
   const nlohmann::ordered_json j = to_json(config, r, opt, o.points);
   if (o.common.json) {
@@ -208,6 +256,8 @@ Command register_deadband(CLI::App& root) {
   app->add_option("--block", o->block, "analysis block length (s unless suffixed)");
   app->add_option("--out", o->out, "write the output trace (.csv or .npy)");
   app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");
+  app->add_option("--strategy", o->strategy, "linear (a sweep) | adaptive (dwell levels bracketing each edge)")
+      ->check(CLI::IsMember({"linear", "adaptive"}));
   return {app, [o] { return run_deadband_cli(*o); }};
 }
 

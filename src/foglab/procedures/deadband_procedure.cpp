@@ -142,6 +142,10 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   r.fit = fit_swept_model(model, r.record, initial_guess(model, r, window), window, r.raw.noise_rad_per_s);
   r.fit_ok = std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
+  if (r.fit_ok) {  // a band the sweep did not cross is no measurement
+    const auto [mn, mx] = std::minmax_element(r.record.input_rad_per_s.begin(), r.record.input_rad_per_s.end());
+    r.fit_ok = r.fit_lower_rad_per_s >= *mn && r.fit_upper_rad_per_s <= *mx;
+  }
   if (r.fit_ok) {
     double lo_p = 0.0;
     double hi_p = 0.0;

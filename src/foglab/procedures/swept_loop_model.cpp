@@ -93,7 +93,9 @@ std::vector<double> SweptLoopModel::predict(const SweepRecord& rec, SweptModelPa
   const double t_lock = tau_s_ / slope;
   const double t_reset = kTwoPi * tau_s_ / std::max(ks_ * max_input, 1e-30);
   const double h_target = std::min({t_lock / 40.0, t_reset / 100.0, block / 4.0});
-  const int sub = std::max(1, static_cast<int>(std::ceil(block / h_target)));
+  // At most 2e5 steps per prediction: a fit that wanders to absurd parameters must stay cheap (and is rejected).
+  const double max_sub = std::max(1.0, 2e5 / static_cast<double>(last - first));
+  const int sub = static_cast<int>(std::clamp(std::ceil(block / h_target), 1.0, max_sub));
   const double h = block / sub;
 
   auto input_at = [&](double t) {  // linear interpolation between block centres, held outside

@@ -1,0 +1,227 @@
+#include "foglab/procedures/adaptive_edge_search.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/loop/phase_engine.hpp"
+
+namespace foglab {
+namespace {
+
+// The injector's level, set by the search between dwells.
+class HeldRate final : public RateSource {
+ public:
+  explicit HeldRate(std::shared_ptr<const double> level) : level_(std::move(level)) {}
+  void sample(double, double, std::span<double> out) const override {
+    for (double& x : out) x = *level_;
+  }
+  bool affine(double, double, double& rate0, double& slope) const override {
+    rate0 = *level_;
+    slope = 0.0;
+    return true;
+  }
+
+ private:
+  std::shared_ptr<const double> level_;
+};
+
+class Search {
+ public:
+  Search(const GyroConfig& c, const DeadbandOptions& o)
+      : level_(std::make_shared<double>(0.0)),
+        offset_(o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(derive(c).earth_rate_input_deg_per_h)),
+        engine_(c, std::make_shared<ConstantRate>(o.true_rate_rad_per_s), options()) {}
+
+  // Holds the input at `input` for up to `duration` s; stops early at a reset when `stop_at_reset`.
+  Dwell dwell(double input, double duration, bool stop_at_reset, const char* purpose) {
+    *level_ = input - offset_;
+    Dwell d{input, 0.0, false, 0.0, purpose};
+    const double period = engine_.derived().output_period_s;
+    const auto n = std::max<std::int64_t>(1, std::llround(duration / period));
+    tail_count_ = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+      last_ = engine_.next_output();
+      tail_[tail_count_++ % kTail] = last_.rate_rad_per_s;
+      d.duration_s += period;
+      if (last_.resets > 0 && !d.reset) {
+        d.reset = true;
+        d.reset_after_s = d.duration_s - 0.5 * period;
+        if (stop_at_reset) break;
+      }
+    }
+    result.dwells.push_back(d);
+    return d;
+  }
+  const OutputSample& last() const { return last_; }
+  // Mean output over the last (up to) 16 samples of the last dwell.
+  double tail_mean() const {
+    const int m = std::min(tail_count_, kTail);
+    double sum = 0.0;
+    for (int i = 0; i < m; ++i) sum += tail_[i];
+    return m > 0 ? sum / m : 0.0;
+  }
+  double time_s() const { return engine_.time_s(); }
+  const DerivedQuantities& derived() const { return engine_.derived(); }
+  double output_period_s() const { return engine_.derived().output_period_s; }
+
+  // The decay time of the output after a step of size y0: chunk means of 16 output samples (they average the DAC's
+  // output quantisation) until the output falls below y0 / 4, then T = -1 / slope of ln|y| against t over the chunks
+  // between 0.9 y0 and y0 / 4. 0 at a reset; `limit` when it does not decay in time.
+  double decay_time(double y0, double limit, bool& reset) {
+    constexpr int kChunk = 16;
+    const double period = output_period_s();
+    double t = 0.0;
+    reset = false;
+    double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, n = 0.0;
+    while (t < limit) {
+      double sum = 0.0;
+      for (int i = 0; i < kChunk; ++i) {
+        last_ = engine_.next_output();
+        sum += last_.rate_rad_per_s;
+        if (last_.resets > 0) {
+          reset = true;
+          return 0.0;
+        }
+      }
+      const double tc = t + 0.5 * kChunk * period;
+      t += kChunk * period;
+      const double y = std::abs(sum / kChunk);
+      if (y < 0.25 * std::abs(y0)) break;
+      if (y < 0.9 * std::abs(y0)) {
+        const double l = std::log(y);
+        st += tc;
+        sl += l;
+        stt += tc * tc;
+        stl += tc * l;
+        n += 1.0;
+      }
+    }
+    if (t >= limit || n < 3.0) return limit;
+    const double slope = (n * stl - st * sl) / (n * stt - st * st);
+    return slope < 0.0 ? -1.0 / slope : limit;
+  }
+  void set_level(double input) { *level_ = input - offset_; }
+
+  AdaptiveSearchResult result;
+
+ private:
+  PhaseEngineOptions options() {
+    PhaseEngineOptions o;
+    o.injected_rate = std::make_shared<HeldRate>(level_);
+    return o;
+  }
+  static constexpr int kTail = 16;
+  std::shared_ptr<double> level_;
+  double offset_;
+  PhaseEngine engine_;
+  OutputSample last_;
+  std::array<double, kTail> tail_{};
+  int tail_count_ = 0;
+};
+
+}  // namespace
+
+AdaptiveSearchResult run_adaptive_search(const GyroConfig& c, const DeadbandOptions& options) {
+  const DeadbandOptions o = with_defaults(c, options);
+  const DerivedQuantities d = derive(c);
+  const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+  // The search range in input rates; its centre is taken to lie inside the band.
+  const double lo_end = std::min(o.from_rad_per_s, o.to_rad_per_s) + offset;
+  const double hi_end = std::max(o.from_rad_per_s, o.to_rad_per_s) + offset;
+  const double center = 0.5 * (lo_end + hi_end);
+  Search s(c, o);
+
+  // 1. The time constant: settle at the centre, step a fifth of the range up and time the output's decay to 1/e.
+  s.dwell(center, 50.0 * s.output_period_s(), false, "start at the centre");
+  double step = 0.2 * (hi_end - center);
+  double t_lock = 0.0;
+  double limit = 1e4 * s.output_period_s();
+  for (int tries = 0; tries < 8 && t_lock == 0.0; ++tries) {
+    s.set_level(center + step);
+    bool reset = false;
+    const double t0 = s.time_s();
+    const double t = s.decay_time(step, limit, reset);
+    s.result.dwells.push_back({center + step, s.time_s() - t0, reset, reset ? s.time_s() - t0 : 0.0, "time constant"});
+    if (reset || t >= limit) {  // outside the band, or a band too slow to see: a smaller step, a longer wait
+      step *= 0.5;
+      if (!reset) limit *= 4.0;
+      s.dwell(center, 3.0 * std::max(t, 50.0 * s.output_period_s()), false, "back to the centre");
+    } else {
+      t_lock = t;
+    }
+  }
+  if (t_lock == 0.0) throw InputError("adaptive search: no lock found near the centre of the search range");
+  s.result.time_constant_s = t_lock;
+  s.dwell(center + step, 16.0 * s.output_period_s(), false, "read");
+
+  // 2. Each edge, outwards from the centre (u = +1 upper, -1 lower); rates below are in u * (input - centre).
+  // In signed input rates. Where the ramp is, the output tells: y = (level + b) + k R / K_s, so the ramp sits at the
+  // fixed point of the level in_eff = level - y. A probe at m from there resets after T ln((m - in_eff)/(m - edge)).
+  double level = center + step;
+  auto effective_in = [&] { return level - s.tail_mean(); };
+  auto probe_time = [&](double m, double in_eff) {
+    const double ratio = std::abs(m - in_eff) / (0.01 * std::abs(m - center));
+    return std::max(1.5 * t_lock, t_lock * (std::log(std::max(ratio, 1.0)) + 0.5));
+  };
+  // Holds m; on a reset returns the edge estimate and goes back to `inner` for one read of the output.
+  auto probe = [&](double m, double inner, const char* purpose, double& estimate) {
+    const double in_eff = effective_in();
+    const Dwell dw = s.dwell(m, probe_time(m, in_eff), true, purpose);
+    level = m;
+    if (dw.reset) {
+      estimate = m - (m - in_eff) * std::exp(-dw.reset_after_s / t_lock);
+      s.dwell(inner, 16.0 * s.output_period_s(), false, "read after reset");
+      level = inner;
+    }
+    return dw.reset;
+  };
+  auto search_edge = [&](int u, double out_end) {
+    double inner = u * (level - center) > 0.0 ? level : center;  // the farthest level along u known inside
+    double outer = out_end;
+    double estimate = outer;
+    if (!probe(outer, inner, "probe", estimate)) {
+      throw InputError("adaptive search: the band reaches past the search range; widen --from/--to");
+    }
+    auto done = [&] { return u * (outer - inner) <= 0.04 * u * (inner - center); };
+    for (int round = 0; round < 12 && !done(); ++round) {
+      // Just inside the estimate: if it holds, the loop locks next to the edge and the next probe is short.
+      const double m_in = center + 0.99 * (estimate - center);
+      if (u * (m_in - inner) > 0.0 && u * (outer - m_in) > 0.0) {
+        if (probe(m_in, inner, "probe inside", estimate)) {
+          outer = m_in;
+          continue;
+        }
+        inner = m_in;
+        if (done()) break;
+      }
+      // 3.5 % beyond the level known inside (less than the 4 % bracket, so a reset there ends the search).
+      const double m_out = center + u * std::min(1.035 * u * (inner - center), u * (outer - center));
+      if (probe(m_out, inner, "probe outside", estimate)) {
+        outer = m_out;
+      } else {
+        inner = m_out;
+        estimate = center + 1.03 * (inner - center);
+      }
+    }
+    return std::array<double, 3>{0.5 * (inner + outer), inner, outer};
+  };
+  const auto upper = search_edge(+1, hi_end);
+  const auto lower = search_edge(-1, lo_end);
+  s.set_level(center);
+  AdaptiveSearchResult r = s.result;
+  r.upper_rad_per_s = upper[0];
+  r.upper_bracket_rad_per_s[0] = upper[1];
+  r.upper_bracket_rad_per_s[1] = upper[2];
+  r.lower_rad_per_s = lower[0];
+  r.lower_bracket_rad_per_s[0] = lower[2];
+  r.lower_bracket_rad_per_s[1] = lower[1];
+
+  r.gyro_time_s = s.time_s();
+  return r;
+}
+
+}  // namespace foglab

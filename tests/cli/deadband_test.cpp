@@ -1,0 +1,91 @@
+// `foglab deadband` end to end: SPEC fields for both methods and both strategies, bad arguments.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class DeadbandCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("foglab_deadband_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    // The paper's gyro with k = 1e-4: tau/k = 0.11 s, a band of +-36.3 deg/h.
+    std::string text = slurp(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
+    text.replace(text.find("\nk = 1.6e-7"), 11, "\nk = 1e-4");
+    text.replace(text.find("output_rate_hz = 100.0"), 22, "output_rate_hz = 4000.0");
+    gyro_ = (dir_ / "fast.toml").string();
+    std::ofstream(gyro_) << text;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int run(const std::string& args, std::string* out) {
+    const std::string o = (dir_ / "out").string();
+    const int raw = std::system((std::string(FOGLAB_CLI) + " " + args + " >" + o + " 2>/dev/null </dev/null").c_str());
+    *out = slurp(o);
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  fs::path dir_;
+  std::string gyro_;
+};
+
+TEST_F(DeadbandCli, SpecFieldsOfEachMethodAndStrategy) {
+  std::string out;
+  ASSERT_EQ(run("deadband " + gyro_ + " --method injected --sweep-rate 30 --json --no-points", &out), 0);
+  auto j = nlohmann::json::parse(out);
+  for (const char* f : {"method", "lower_deg_per_h", "upper_deg_per_h", "half_width_deg_per_h", "center_deg_per_h",
+                        "k_estimate", "gyro_time_s"}) {
+    EXPECT_TRUE(j.contains(f)) << f;
+  }
+  EXPECT_EQ(j["method"], "injected");
+  EXPECT_NEAR(j["half_width_deg_per_h"].get<double>(), 36.306, 0.36);
+  // The earth gives a turntable +-11.5 deg/h here, less than this band: the fit must not extrapolate past it.
+  ASSERT_EQ(run("deadband " + gyro_ + " --method turntable --table-rate 10 --span 180 --json --no-points", &out), 0);
+  j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["method"], "turntable");
+  EXPECT_TRUE(j.contains("zero_output_duration_s"));
+  EXPECT_NE(j["half_width_source"], "fit");
+  ASSERT_EQ(run("deadband " + gyro_ + " --strategy adaptive --json", &out), 0);
+  j = nlohmann::json::parse(out);
+  EXPECT_NEAR(j["half_width_deg_per_h"].get<double>(), 36.306, 0.73);
+  EXPECT_LT(10.0 * j["gyro_time_s"].get<double>(), j["linear_sweep_gyro_time_s"].get<double>());
+}
+
+TEST_F(DeadbandCli, WritesTheTraceAtomically) {
+  std::string out;
+  const std::string csv = (dir_ / "sweep.csv").string();
+  ASSERT_EQ(run("deadband " + gyro_ + " --sweep-rate 60 --out " + csv, &out), 0);
+  const std::string text = slurp(csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "time_s,rate_deg_per_h,applied_deg_per_h,injected_deg_per_h,ramp_phase_rad,resets");
+}
+
+TEST_F(DeadbandCli, BadArgumentsExitTwo) {
+  std::string out;
+  EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --strategy adaptive --json", &out), 2);
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(run("deadband " + gyro_ + " --from 1", &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --from 1 --to 1", &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --sweep-rate -3", &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --method spin", &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --table-rate 0", &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --tilt 95", &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --out " + (dir_ / "x.txt").string(), &out), 2);
+}
+
+}  // namespace

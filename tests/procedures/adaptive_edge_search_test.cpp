@@ -1,0 +1,49 @@
+// The adaptive edge search: each edge within +-2 % of the half width, in at most a tenth of the gyro time a linear
+// sweep needs to read the edges to +-2 % without a model (its exit lags the edge by the plateau (tau/k) S, so
+// S <= 0.02 h k / tau and the default +-2.5 h span takes 250 tau/k).
+#include "foglab/procedures/adaptive_edge_search.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/config/load_config.hpp"
+#include "foglab/loop/lock_theory.hpp"
+#include "test_gyro.hpp"
+
+namespace foglab {
+namespace {
+
+void expect_found(const GyroConfig& c) {
+  const auto band = lock_interval_rate_rad_per_s(c);
+  ASSERT_TRUE(band.has_value());
+  const double half = 0.5 * (band->upper_rad - band->lower_rad);
+  const AdaptiveSearchResult r = run_adaptive_search(c, DeadbandOptions{});
+  EXPECT_NEAR(r.lower_rad_per_s, band->lower_rad, 0.02 * half);
+  EXPECT_NEAR(r.upper_rad_per_s, band->upper_rad, 0.02 * half);
+  const double t_lock = derive(c).tau_s / c.crosstalk.k;
+  EXPECT_NEAR(r.time_constant_s, t_lock, 0.02 * t_lock);
+  EXPECT_LT(r.gyro_time_s, 0.1 * 250.0 * t_lock);
+  // The brackets hold the closed-form edges (up to the 1 % a dwell is sized to resolve).
+  EXPECT_LE(r.upper_bracket_rad_per_s[0], band->upper_rad + 0.01 * half);
+  EXPECT_GE(r.upper_bracket_rad_per_s[1], band->upper_rad);
+  EXPECT_GE(r.lower_bracket_rad_per_s[1], band->lower_rad - 0.01 * half);
+  EXPECT_LE(r.lower_bracket_rad_per_s[0], band->lower_rad);
+}
+
+TEST(AdaptiveEdgeSearch, FindsEachArchitecturesEdges) {
+  for (RampReset reset : {RampReset::kBipolar, RampReset::kCentered, RampReset::kWrap}) {
+    SCOPED_TRACE(static_cast<int>(reset));
+    GyroConfig c = test::linear_gyro(1e-4, reset, 15);
+    c.loop.output_rate_hz = 4000.0;
+    expect_found(c);
+  }
+}
+
+TEST(AdaptiveEdgeSearch, ThePapersGyro) {
+  expect_found(load_gyro_config(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml"));
+}
+
+}  // namespace
+}  // namespace foglab
