@@ -75,6 +75,21 @@ TEST_F(DeadbandCli, WritesTheTraceAtomically) {
             "time_s,rate_deg_per_h,applied_deg_per_h,injected_deg_per_h,ramp_phase_rad,resets");
 }
 
+TEST_F(DeadbandCli, AnalyzeWithTheGyroGivesBackTheSimulatedBand) {
+  // A self-test trace analysed as a log: with --gyro, analyze runs the procedures' own windowed fit and returns the
+  // closed-form band +-36.306 deg/h (tolerance as in tests/procedures: 2 k / K of the half width plus a block).
+  std::string out;
+  const std::string csv = (dir_ / "sweep.csv").string();
+  ASSERT_EQ(run("deadband " + gyro_ + " --sweep-rate 28 --out " + csv, &out), 0);
+  ASSERT_EQ(run("analyze " + csv + " --gyro " + gyro_ + " --json", &out), 0);
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["method"], "gyro-model fit");
+  const double tol = 2.0 * 1e-4 / 0.25 * 36.306 + 28.0 * 6.5 / 3000.0;
+  EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), -36.306, tol);
+  EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), 36.306, tol);
+  EXPECT_NEAR(j["k_estimate"].get<double>(), 1e-4, 1e-6);
+}
+
 TEST_F(DeadbandCli, BadArgumentsExitTwo) {
   std::string out;
   EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --strategy adaptive --json", &out), 2);

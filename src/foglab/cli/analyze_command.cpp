@@ -16,6 +16,8 @@
 #include <fmt/format.h>
 
 #include "foglab/analysis/block_average.hpp"
+#include "foglab/plant/crosstalk.hpp"
+#include "foglab/procedures/deadband_procedure.hpp"
 #include "foglab/analysis/swept_lock_fit.hpp"
 #include "foglab/analysis/zero_output_interval.hpp"
 #include "foglab/cli/command.hpp"
@@ -40,7 +42,35 @@ struct AnalyzeOptions {
 
 struct Series {
   std::vector<double> time_s, applied, output;
+  std::vector<std::int64_t> resets;  // per sample, when the log has a `resets` column
 };
+
+// With --gyro and a phase-domain crosstalk model: the dead-band procedures' own analysis (zero-output reading bounded
+// by resets, windowed fit of the swept loop with the gyro's tau, K_s and crosstalk shape) on block means of the log.
+std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, const Series& s) {
+  if (!has_phase_crosstalk(config.crosstalk) || s.output.size() < 64) return std::nullopt;
+  const std::size_t m = std::max<std::size_t>(1, s.output.size() / 3000);
+  SweepRecord rec;
+  const double dt = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
+  rec.block_s = dt * static_cast<double>(m);
+  for (std::size_t b = 0; b + m <= s.output.size(); b += m) {
+    double t = 0.0, in = 0.0, out = 0.0;
+    std::int64_t resets = 0;
+    for (std::size_t i = b; i < b + m; ++i) {
+      t += s.time_s[i];
+      in += deg_per_h_to_rad_per_s(s.applied[i]);
+      out += deg_per_h_to_rad_per_s(s.output[i]);
+      if (!s.resets.empty()) resets += s.resets[i];
+    }
+    rec.time_s.push_back(t / static_cast<double>(m));
+    rec.input_rad_per_s.push_back(in / static_cast<double>(m));
+    rec.output_rad_per_s.push_back(out / static_cast<double>(m));
+    if (!s.resets.empty()) rec.resets.push_back(resets);
+  }
+  DeadbandResult r = analyze_sweep(config, std::move(rec), DeadbandMethod::kInjected);
+  if (!r.fit_ok) return std::nullopt;
+  return r;
+}
 
 // Applied rate from a profile file (time_s or column 0, applied_deg_per_h or column 1), linear in between.
 std::vector<double> applied_from_profile(const std::string& path, double to_deg_per_h,
@@ -123,6 +153,7 @@ int run_analyze(const AnalyzeOptions& o) {
         s.time_s.push_back(t);
         s.output.push_back(row[0] * log.to_deg_per_h);
         if (log.applied_column) s.applied.push_back(row[1] * log.to_deg_per_h);
+        if (log.resets_column) s.resets.push_back(static_cast<std::int64_t>(row[2]));
       }
     }
   }
@@ -142,8 +173,11 @@ int run_analyze(const AnalyzeOptions& o) {
   std::optional<DerivedQuantities> gyro;
   if (!o.log.gyro.empty()) gyro = derive(load_gyro_config(o.log.gyro));
 
+  // The gyro-model analysis first: when it fits, the slower log-only fit is not needed.
+  std::optional<DeadbandResult> model;
+  if (!o.log.gyro.empty()) model = gyro_model_analysis(load_gyro_config(o.log.gyro), s);
   std::optional<SweptLockFit> fit;
-  if (zone) {
+  if (zone && !model) {
     // Seeds: the exit edge is where the lock broke less the lag of u behind -Omega_in (the plateau); the entry edge
     // is near the applied rate of the last reset before lock (the reset period diverges at the edge).
     const double sign = zone->sweep_rate_per_s >= 0.0 ? 1.0 : -1.0;
@@ -197,13 +231,30 @@ int run_analyze(const AnalyzeOptions& o) {
   }
 
   const bool have = fit.has_value();
-  j["method"] = have ? "fit" : "line (no zero-output interval found)";
+  j["method"] = model ? "gyro-model fit" : have ? "fit" : "line (no zero-output interval found)";
   j["lower_deg_per_h"] = or_null(have, have ? fit->lower : 0.0);
   j["upper_deg_per_h"] = or_null(have, have ? fit->upper : 0.0);
   j["half_width_deg_per_h"] = or_null(have, have ? fit->half_width : 0.0);
   j["center_deg_per_h"] = or_null(have, have ? 0.5 * (fit->lower + fit->upper) : 0.0);
   j["bias_deg_per_h"] = have ? fit->value.bias : line_bias;
   j["scale_factor_error_ppm"] = 1e6 * (have ? fit->value.scale_error : line_eps);
+  if (model) {
+    // The gyro-model fit is the best estimate; the log-only fit stays below under "fit".
+    j["lower_deg_per_h"] = rad_per_s_to_deg_per_h(model->lower_rad_per_s);
+    j["upper_deg_per_h"] = rad_per_s_to_deg_per_h(model->upper_rad_per_s);
+    j["half_width_deg_per_h"] = rad_per_s_to_deg_per_h(0.5 * (model->upper_rad_per_s - model->lower_rad_per_s));
+    j["center_deg_per_h"] = rad_per_s_to_deg_per_h(0.5 * (model->upper_rad_per_s + model->lower_rad_per_s));
+    j["bias_deg_per_h"] = rad_per_s_to_deg_per_h(model->fit.params.bias_rad_per_s);
+    j["scale_factor_error_ppm"] = nullptr;  // the gyro-model fit has no scale-factor term
+    j["k_estimate"] = model->k_estimate;
+    j["gyro_model_fit"] = {{"scale", model->fit.params.scale},
+                           {"scale_sd", model->fit.scale_sd},
+                           {"bias_sd_deg_per_h", rad_per_s_to_deg_per_h(model->fit.bias_sd_rad_per_s)},
+                           {"half_width_sd_deg_per_h", rad_per_s_to_deg_per_h(model->fit_half_width_sd_rad_per_s)},
+                           {"k_estimate", model->k_estimate},
+                           {"residual_rms_deg_per_h", rad_per_s_to_deg_per_h(model->fit.residual_rms_rad_per_s)},
+                           {"window_bounded_by_resets", model->raw.from_resets}};
+  }
   if (have) {
     const SweptLockFit& f = *fit;
     j["lower_sigma_deg_per_h"] = f.lower_sigma;
@@ -264,7 +315,15 @@ int run_analyze(const AnalyzeOptions& o) {
   } else {
     std::cout << "  no zero-output interval: the output follows the applied rate everywhere\n";
   }
-  if (have) {
+  if (model) {
+    std::cout << fmt::format(
+        "  gyro-model fit (--gyro)                [{:.6g}, {:.6g}] deg/h, half width {:.6g} +- {:.2g} deg/h\n"
+        "  bias (input-equivalent)                 {:.6g} +- {:.2g} deg/h, k {:.5g}\n"
+        "  scale-factor error                      not measured by the gyro-model fit\n",
+        j["lower_deg_per_h"].get<double>(), j["upper_deg_per_h"].get<double>(), j["half_width_deg_per_h"].get<double>(),
+        rad_per_s_to_deg_per_h(model->fit_half_width_sd_rad_per_s), j["bias_deg_per_h"].get<double>(),
+        rad_per_s_to_deg_per_h(model->fit.bias_sd_rad_per_s), model->k_estimate);
+  } else if (have) {
     const SweptLockFit& f = *fit;
     std::cout << fmt::format(
         "  fitted static band                     [{:.6g} +- {:.2g}, {:.6g} +- {:.2g}] deg/h\n"

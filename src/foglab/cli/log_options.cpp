@@ -92,8 +92,10 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
       log.applied_column = find_name(r, "applied_deg_per_h");
     }
   }
+  if (want_applied && log.applied_column) log.resets_column = find_name(r, "resets");
   std::vector<std::size_t> selected = log.rate_columns;
   if (log.applied_column) selected.push_back(*log.applied_column);
+  if (log.resets_column) selected.push_back(*log.resets_column);
   if (log.time_column) selected.push_back(*log.time_column);
   log.reader->select(selected);
   return log;

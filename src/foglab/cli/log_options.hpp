@@ -34,6 +34,7 @@ struct OpenedLog {
   std::unique_ptr<LogReader> reader;
   std::vector<std::size_t> rate_columns;
   std::optional<std::size_t> applied_column;
+  std::optional<std::size_t> resets_column;  // a simulated trace's `resets`, selected after the applied column
   std::optional<std::size_t> time_column;
   double to_deg_per_h = 1.0;         // factor from the log's unit
   double nominal_interval_s = 0.0;   // 1 / --rate-hz, or 0
