@@ -179,9 +179,10 @@ TEST_F(Cli, SampleEngineSimulateAndCharacterizeHaveTheSpecFields) {
     const auto k = nlohmann::json::parse(c.out);
     EXPECT_EQ(k["ramp_phase_rad"].size(), 32u);
     EXPECT_EQ(k["error_rad"].size(), 32u);
-    // k = 1.6e-7 bipolar: +-0.0585 deg/h, sampled at 32 midpoints: 31/32 of it.
-    EXPECT_NEAR(k["predicted_upper_deg_per_h"].get<double>(), 0.0585 * 31.0 / 32.0, 0.001) << engine;
-    EXPECT_NEAR(k["predicted_lower_deg_per_h"].get<double>(), -0.0585 * 31.0 / 32.0, 0.001) << engine;
+    // k = 1.6e-7 bipolar: 2 pi k = +-0.05809 deg/h; the levels include the range's first and last codes, so the
+    // extremes of e are sampled (to one LSB of the 2^16 codes, 3e-5 of the band).
+    EXPECT_NEAR(k["predicted_upper_deg_per_h"].get<double>(), 0.05809, 0.0002) << engine;
+    EXPECT_NEAR(k["predicted_lower_deg_per_h"].get<double>(), -0.05809, 0.0002) << engine;
   }
 }
 

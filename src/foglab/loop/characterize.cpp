@@ -26,8 +26,9 @@ Characterization characterize(const GyroConfig& config, EngineKind engine, const
   const double hi = ramp_range_max_rad(config.loop.ramp_reset);
   Characterization c;
   for (int i = 0; i < o.points; ++i) {
-    // The DAC code the frozen ramp shows, and its phase.
-    const double r = lo + (i + 0.5) * (hi - lo) / o.points;
+    // The DAC code the frozen ramp shows, and its phase: P codes from the first to the last of the range, so the
+    // extremes of e (what the lock rule needs) are among them.
+    const double r = lo + i * (hi - d.lsb_phase_rad - lo) / (o.points - 1) + 1e-9 * d.lsb_phase_rad;
     c.ramp_phase_rad.push_back(std::floor(r / d.lsb_phase_rad) * d.lsb_phase_rad);
   }
   if (engine == EngineKind::kPhase) {
