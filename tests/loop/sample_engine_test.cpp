@@ -253,7 +253,7 @@ TEST(SampleEngineGainLoop, FourStateGainSignalIsOrthogonalToTheRateSignal) {
   const double q = quantum_rad(c);
   for (double eps : {0.01, -0.02}) {
     c.sample.dac_gain_error = eps;
-    SampleEngine e(c, std::make_shared<ConstantRate>(0.0), {.include_earth_rate = false});
+    SampleEngine e(c, std::make_shared<ConstantRate>(0.0), {.include_earth_rate = false, .injected_rate = nullptr});
     const OpenLoopResult r = e.open_loop(0.3, 4, 8);
     // G = ((S1+S3)-(S2+S4))/(4 U0) = (cos(3 pi/2 (1+eps)) ... ) exactly -(sin(pi eps/2) + sin(3 pi eps/2)) / 2.
     EXPECT_NEAR(r.gain_signal_rad, -(std::sin(kPi * eps / 2) + std::sin(3 * kPi * eps / 2)) / 2.0, q);
@@ -261,7 +261,7 @@ TEST(SampleEngineGainLoop, FourStateGainSignalIsOrthogonalToTheRateSignal) {
   }
   c.sample.dac_gain_error = 0.0;
   for (double phi : {1e-3, -0.05}) {
-    SampleEngine e(c, std::make_shared<ConstantRate>(phi / derive(c).sagnac_scale_s), {.include_earth_rate = false});
+    SampleEngine e(c, std::make_shared<ConstantRate>(phi / derive(c).sagnac_scale_s), {.include_earth_rate = false, .injected_rate = nullptr});
     const OpenLoopResult r = e.open_loop(0.3, 4, 8);
     EXPECT_NEAR(r.error_rad, std::sin(phi), q);
     EXPECT_NEAR(r.gain_signal_rad, 0.0, q);

@@ -133,6 +133,48 @@ TEST(InjectedSelfTest, MisreportsCrosstalkFromTheSummedDrive) {
   EXPECT_NEAR(turned.lower_rad_per_s, -h, 0.01 * h);
 }
 
+TEST(InjectedSelfTest, OnTheSampleEngine) {
+  // The same self-test sample by sample: the injector's DAC drives the adder before the Y-waveguide. Beyond the
+  // phase engine's tolerance the noiseless ADC adds its own dead zone, LSB_ADC / (2 U0) of phase (PHYSICS.md
+  // section 6): 3.5 deg/h of input here.
+  GyroConfig c = fast_gyro(RampReset::kBipolar);
+  c.sample.samples_per_tau = 8;
+  c.sample.skip_samples = 1;
+  DeadbandOptions o = injected_over(c, 60.0 * derive(c).tau_s / c.crosstalk.k);
+  o.sample_engine = true;
+  const DeadbandResult r = run_deadband(c, o);
+  const auto band = lock_interval_rate_rad_per_s(c);
+  ASSERT_TRUE(r.fit_ok);
+  const double adc_zone = c.sample.adc_full_scale_v / std::ldexp(1.0, c.sample.adc_bits) /
+                          (2.0 * c.sample.bias_level_v) / derive(c).sagnac_scale_s;
+  const double half = band->upper_rad;
+  const double tol = 2.0 * c.crosstalk.k / c.loop.gain * half + o.sweep_rate_rad_per_s2 * r.record.block_s + adc_zone;
+  EXPECT_NEAR(r.lower_rad_per_s, band->lower_rad, tol);
+  EXPECT_NEAR(r.upper_rad_per_s, band->upper_rad, tol);
+}
+
+TEST(InjectedSelfTest, AnInjectorThatDoesNotTrackVpiMisreadsByTheDacError) {
+  // A 3 % DAC full-scale error that the gyro's gain loop trims away: an injector built like the gyro's DAC but not
+  // tracking that trim steps 3 % too large, so the band it reports shrinks to h / 1.03; tracking, it reads h.
+  GyroConfig c = fast_gyro(RampReset::kBipolar);
+  c.sample.samples_per_tau = 8;
+  c.sample.skip_samples = 1;
+  c.sample.dac_gain_error = 0.03;
+  DeadbandOptions o = injected_over(c, 60.0 * derive(c).tau_s / c.crosstalk.k);
+  o.sample_engine = true;
+  const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
+  c.injector.track_vpi = true;
+  const DeadbandResult tracked = run_deadband(c, o);
+  c.injector.track_vpi = false;
+  const DeadbandResult untracked = run_deadband(c, o);
+  ASSERT_TRUE(tracked.fit_ok);
+  ASSERT_TRUE(untracked.fit_ok);
+  const double hw_tracked = 0.5 * (tracked.upper_rad_per_s - tracked.lower_rad_per_s);
+  const double hw_untracked = 0.5 * (untracked.upper_rad_per_s - untracked.lower_rad_per_s);
+  EXPECT_NEAR(hw_untracked / hw_tracked, 1.0 / 1.03, 0.01);
+  EXPECT_NEAR(hw_tracked / h, 1.0, 0.1);
+}
+
 TEST(TurntableTest, ThePapersExperiment) {
   // PHYSICS.md: 0.001 deg/s through east at 39.98 deg; static edges 577 s apart; the output reads zero for about
   // 580 s and eq. 10 gives +-0.06 deg/h; the fit recovers the static edges +-0.0581 deg/h.

@@ -33,6 +33,7 @@ struct DeadbandCliOptions {
   std::string block;
   std::string out;
   std::string strategy = "linear";
+  std::string engine = "phase";
   bool points = true;
 };
 
@@ -63,6 +64,7 @@ nlohmann::ordered_json to_json(const GyroConfig& c, const DeadbandResult& r, con
     j["true_rate_deg_per_h"] = dph(o.true_rate_rad_per_s);
   }
   j["crosstalk_source"] = std::string(enum_to_name(c.crosstalk.source));
+  j["engine"] = o.sample_engine ? "sample" : "phase";
   nlohmann::ordered_json fit;
   fit["ok"] = r.fit_ok;
   fit["scale"] = r.fit.params.scale;
@@ -190,9 +192,11 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
     if (!(opt.block_s > 0.0)) throw InputError("--block: must be positive");
   }
   opt.trace_path = o.out;
+  opt.sample_engine = o.engine == "sample";
   opt = with_defaults(config, opt);
   if (o.strategy == "adaptive") {
     if (opt.method != DeadbandMethod::kInjected) throw InputError("--strategy adaptive: needs --method injected");
+    if (opt.sample_engine) throw InputError("--strategy adaptive: runs on the phase engine only (--engine phase)");
     return run_adaptive_cli(config, opt, o.common.json);
   }
   const DeadbandResult r = run_deadband(config, opt);
@@ -256,6 +260,7 @@ Command register_deadband(CLI::App& root) {
   app->add_option("--block", o->block, "analysis block length (s unless suffixed)");
   app->add_option("--out", o->out, "write the output trace (.csv or .npy)");
   app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");
+  app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
   app->add_option("--strategy", o->strategy, "linear (a sweep) | adaptive (dwell levels bracketing each edge)")
       ->check(CLI::IsMember({"linear", "adaptive"}));
   return {app, [o] { return run_deadband_cli(*o); }};

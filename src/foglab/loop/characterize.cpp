@@ -44,7 +44,7 @@ Characterization characterize(const GyroConfig& config, EngineKind engine, const
       c.gain_signal_rad.push_back(0.0);
     }
   } else {
-    SampleEngine e(config, std::make_shared<ConstantRate>(0.0), {.include_earth_rate = false});
+    SampleEngine e(config, std::make_shared<ConstantRate>(0.0), {.include_earth_rate = false, .injected_rate = nullptr});
     const double slowest_s = std::max({config.sample.dac_settling_time_constant_s,
                                        config.crosstalk.coupling_time_constant_s,
                                        config.sample.front_end_highpass_hz > 0.0

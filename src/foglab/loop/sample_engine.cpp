@@ -99,8 +99,13 @@ SampleEngine::SampleEngine(const GyroConfig& config, RateSourcePtr applied_rate,
                   .gain_per_tau = std::min(1.0, derived_.tau_s / config.sample.gain_loop_time_constant_s)}),
       first_loop_({config.loop.gain, config.sample.proportional_gain}),
       dac_step_({config.loop.ramp_bits}),
-      phase_crosstalk_(std::make_shared<const CrosstalkCodeTable>(config)) {
+      phase_crosstalk_(std::make_shared<const CrosstalkCodeTable>(config)),
+      injected_(options.injected_rate),
+      injector_dac_(config.loop.ramp_bits) {
   FOGLAB_CHECK(source_ != nullptr, "the sample engine needs a rate source");
+  injector_gain_ = (1.0 + config.injector.gain_error) * (1.0 + config.injector.adder_mismatch);
+  injector_tracks_vpi_ = config.injector.track_vpi;
+  injector_untracked_v_ = dac_.v_lsb * (1.0 + config.sample.dac_gain_error) * injector_gain_;
   if (options.include_earth_rate) {
     earth_rate_rad_per_s_ = earth_rate_input_rad_per_s(config.site.latitude_deg, config.mount.axis_azimuth_deg,
                                                        config.mount.axis_elevation_deg);
@@ -157,6 +162,12 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
   const double* noise = noise_buffer_.empty() ? nullptr : noise_buffer_.data();
   for (std::int64_t i = 0; i < count; ++i) {
     const double sagnac = rate_buffer_[static_cast<std::size_t>(i)];
+    if (injected_ && !open) {  // the injector steps once per tau, synchronous with the slot
+      const std::int64_t step = injector_.step();
+      period_.injected_steps += step;
+      const auto j = static_cast<double>(injector_dac_.step(step));
+      injected_v_ = j * (injector_tracks_vpi_ ? dac_.volts_per_code * injector_gain_ : injector_untracked_v_);
+    }
     const ModulationSlot m = modulation.step();
     const std::int64_t ramp_code = ramp.code();
     // J_n: the 2 pi jumps of the DAC code against the step the interferometer should see (ramp reset, modulation
@@ -226,6 +237,11 @@ void SampleEngine::run(std::int64_t steps, bool open) {
     if (!noise_buffer_.empty()) {
       noise_.fill(std::span<double>(noise_buffer_.data(), un * static_cast<std::size_t>(samples_per_tau_)),
                   noise_sigma_v_);
+    }
+    if (injected_ && !open) {
+      double omega = 0.0;
+      injected_->sample(time_s() + 0.5 * static_cast<double>(n) * derived_.tau_s, 0.0, std::span<double>(&omega, 1));
+      injector_.set_rate_word(injector_rate_word(omega / derived_.lsb_rate_rad_per_s));
     }
     std::visit([&](auto& r, auto& m) { kernel(r, m, n, open); }, ramp_, modulation_);
     if (!open) {

@@ -46,6 +46,7 @@
 #include "foglab/plant/circuit_crosstalk.hpp"
 #include "foglab/plant/crosstalk_code_table.hpp"
 #include "foglab/plant/drive_adder.hpp"
+#include "foglab/stimulus/sigma_delta_injector.hpp"
 #include "foglab/plant/feedback_dac.hpp"
 #include "foglab/plant/front_end.hpp"
 #include "foglab/plant/interferometer.hpp"
@@ -56,6 +57,11 @@ namespace foglab {
 struct SampleEngineOptions {
   // As PhaseEngineOptions: add the earth-rate component of [site]/[mount] to the source.
   bool include_earth_rate = true;
+  // As PhaseEngineOptions: the simulated rate the injector applies (rad/s, nominal); none when null. Its DAC code j
+  // drives the adder with V_injected = j V_code g_inj, g_inj = (1 + injector.gain_error)(1 + adder_mismatch), where
+  // V_code is the gyro DAC's trimmed volts per code when [injector] track_vpi (its full scale follows the gain loop),
+  // else the untrimmed V_lsb (1 + sample.dac_gain_error) of a DAC built like the gyro's.
+  RateSourcePtr injected_rate;
 };
 
 // Open-loop means over a frozen ramp (characterize).
@@ -129,7 +135,13 @@ class SampleEngine {
   std::shared_ptr<const CrosstalkCodeTable> phase_crosstalk_;  // immutable, shared by copies
   int previous_wraps_ = 0;             // J_{n-1}
   std::int64_t previous_total_wraps_ = 0;
-  double injected_v_ = 0.0;  // V_injected at the adder: 0 until an injector is plugged in
+  double injected_v_ = 0.0;  // V_injected at the adder: 0 without an injector
+  RateSourcePtr injected_;
+  SigmaDeltaInjector injector_;
+  InjectorDac injector_dac_;
+  double injector_gain_ = 1.0;       // g_inj
+  double injector_untracked_v_ = 0.0;  // V_lsb (1 + dac_gain_error) g_inj, when it does not track Vpi
+  bool injector_tracks_vpi_ = true;
 
   std::int64_t step_ = 0;
   std::int64_t total_resets_ = 0;

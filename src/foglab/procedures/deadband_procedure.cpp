@@ -10,6 +10,7 @@
 #include "foglab/io/trace_writer.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "foglab/loop/sample_engine.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "foglab/stimulus/turntable.hpp"
 
@@ -101,6 +102,51 @@ SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult
 
 }  // namespace
 
+// Runs the engine over the sweep and keeps block means of input (true + nominal injected) and output.
+template <class Engine>
+SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions& o) {
+  const double period = engine.derived().output_period_s;
+  const auto outputs = static_cast<std::int64_t>(std::floor(duration / period));
+  if (outputs < 16) throw InputError("the sweep is shorter than 16 output samples; slow it down");
+  double block = o.block_s > 0.0 ? o.block_s : std::max(period, duration / 3000.0);
+  const auto per_block = std::max<std::int64_t>(1, std::llround(block / period));
+  block = static_cast<double>(per_block) * period;
+
+  std::unique_ptr<TraceWriter> trace;
+  if (!o.trace_path.empty()) {
+    trace = make_trace_writer(o.trace_path, {{"time_s"}, {"rate_deg_per_h"}, {"applied_deg_per_h"},
+                                             {"injected_deg_per_h"}, {"ramp_phase_rad"}, {"resets", true}});
+  }
+  SweepRecord rec;
+  rec.block_s = block;
+  double sum_in = 0.0;
+  double sum_out = 0.0;
+  std::int64_t sum_resets = 0;
+  for (std::int64_t i = 0; i < outputs; ++i) {
+    const OutputSample s = engine.next_output();
+    const double input = s.input_rad_per_s + s.injected_rad_per_s;
+    if (trace) {
+      const double row[] = {s.time_s, rad_per_s_to_deg_per_h(s.rate_rad_per_s), rad_per_s_to_deg_per_h(input),
+                            rad_per_s_to_deg_per_h(s.injected_rad_per_s), s.ramp_phase_rad,
+                            static_cast<double>(s.resets)};
+      trace->write_row(row);
+    }
+    sum_in += input;
+    sum_out += s.rate_rad_per_s;
+    sum_resets += s.resets;
+    if ((i + 1) % per_block == 0) {
+      rec.time_s.push_back((static_cast<double>(i + 1) - 0.5 * static_cast<double>(per_block)) * period);
+      rec.input_rad_per_s.push_back(sum_in / static_cast<double>(per_block));
+      rec.output_rad_per_s.push_back(sum_out / static_cast<double>(per_block));
+      rec.resets.push_back(sum_resets);
+      sum_in = sum_out = 0.0;
+      sum_resets = 0;
+    }
+  }
+  if (trace) trace->close();
+  return rec;
+}
+
 DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   const DerivedQuantities d = derive(c);
   double center = 0.0;
@@ -172,7 +218,6 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
 
 DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options) {
   const DeadbandOptions o = with_defaults(c, options);
-  const DerivedQuantities d = derive(c);
   PhaseEngineOptions engine_options;
   RateSourcePtr applied;
   double duration = 0.0;
@@ -196,48 +241,20 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
     duration = o.span_deg / o.table_rate_deg_per_s;
   }
   if (!(duration > 0.0) || duration > 1e7) throw InputError("the sweep must last between 0 and 1e7 s");
-  PhaseEngine engine(c, applied, engine_options);
-  const double period = engine.derived().output_period_s;
-  const auto outputs = static_cast<std::int64_t>(std::floor(duration / period));
-  if (outputs < 16) throw InputError("the sweep is shorter than 16 output samples; slow it down");
-  double block = o.block_s > 0.0 ? o.block_s : std::max(period, duration / 3000.0);
-  const auto per_block = std::max<std::int64_t>(1, std::llround(block / period));
-  block = static_cast<double>(per_block) * period;
-
-  std::unique_ptr<TraceWriter> trace;
-  if (!o.trace_path.empty()) {
-    trace = make_trace_writer(o.trace_path, {{"time_s"}, {"rate_deg_per_h"}, {"applied_deg_per_h"},
-                                             {"injected_deg_per_h"}, {"ramp_phase_rad"}, {"resets", true}});
-  }
   SweepRecord rec;
-  rec.block_s = block;
-  double sum_in = 0.0;
-  double sum_out = 0.0;
-  std::int64_t sum_resets = 0;
-  for (std::int64_t i = 0; i < outputs; ++i) {
-    const OutputSample s = engine.next_output();
-    const double input = s.input_rad_per_s + s.injected_rad_per_s;
-    if (trace) {
-      const double row[] = {s.time_s, rad_per_s_to_deg_per_h(s.rate_rad_per_s), rad_per_s_to_deg_per_h(input),
-                            rad_per_s_to_deg_per_h(s.injected_rad_per_s), s.ramp_phase_rad,
-                            static_cast<double>(s.resets)};
-      trace->write_row(row);
-    }
-    sum_in += input;
-    sum_out += s.rate_rad_per_s;
-    sum_resets += s.resets;
-    if ((i + 1) % per_block == 0) {
-      rec.time_s.push_back((static_cast<double>(i + 1) - 0.5 * static_cast<double>(per_block)) * period);
-      rec.input_rad_per_s.push_back(sum_in / static_cast<double>(per_block));
-      rec.output_rad_per_s.push_back(sum_out / static_cast<double>(per_block));
-      rec.resets.push_back(sum_resets);
-      sum_in = sum_out = 0.0;
-      sum_resets = 0;
-    }
+  double gyro_time_s = 0.0;
+  if (o.sample_engine) {
+    SampleEngine engine(c, applied, {.include_earth_rate = engine_options.include_earth_rate,
+                                     .injected_rate = engine_options.injected_rate});
+    rec = record_sweep(engine, duration, o);
+    gyro_time_s = engine.time_s();
+  } else {
+    PhaseEngine engine(c, applied, engine_options);
+    rec = record_sweep(engine, duration, o);
+    gyro_time_s = engine.time_s();
   }
-  if (trace) trace->close();
   DeadbandResult r = analyze_sweep(c, std::move(rec), o.method);
-  r.gyro_time_s = static_cast<double>(engine.steps()) * d.tau_s;
+  r.gyro_time_s = gyro_time_s;
   if (o.method == DeadbandMethod::kTurntable && r.raw.found) {
     const double alpha_deg = 0.5 * (r.raw.end_s - r.raw.start_s) * o.table_rate_deg_per_s;
     r.eq10_half_width_rad_per_s = kEarthRate_rad_per_s * cos_deg(c.site.latitude_deg) * sin_deg(alpha_deg);

@@ -33,6 +33,8 @@ struct DeadbandOptions {
   double table_rate_deg_per_s = 0.001;
   double span_deg = 0.0;
   double tilt_deg = 0.0;
+  // the sample engine instead of the phase engine
+  bool sample_engine = false;
   // analysis blocks (0: automatic) and an optional trace of the engine's output samples
   double block_s = 0.0;
   std::string trace_path;
