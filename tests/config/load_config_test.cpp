@@ -101,9 +101,9 @@ TEST(LoadConfig, ErrorsNameFileLineAndKey) {
   text = std::string(kMinimal) + "[loop]\nramp_bits = \"15\"\n";
   EXPECT_EQ(error_of(text), "g.toml:6: loop.ramp_bits: expected an integer");
   text = std::string(kMinimal) + "[loop]\ngain = 1.5\n";
-  EXPECT_EQ(error_of(text), "g.toml:6: loop.gain: value 1.5 is out of range (0, 1]");
+  EXPECT_EQ(error_of(text), "g.toml:6: loop.gain: value 1.5 is out of range [1e-06, 1]");
   text = std::string(kMinimal) + "[loop]\ngain = 0.0\n";
-  EXPECT_EQ(error_of(text), "g.toml:6: loop.gain: value 0 is out of range (0, 1]");
+  EXPECT_EQ(error_of(text), "g.toml:6: loop.gain: value 0 is out of range [1e-06, 1]");
   text = std::string(kMinimal) + "[crosstalk]\nk = nan\n";
   EXPECT_EQ(error_of(text), "g.toml:6: crosstalk.k: must be finite");
   text = std::string(kMinimal) + "[crosstalk]\nk = inf\n";

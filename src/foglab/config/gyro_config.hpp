@@ -71,7 +71,8 @@ struct LoopParams {
   void visit(V& v) {
     v("ramp_bits", ramp_bits, {.doc = "N: 2^N DAC codes = 2 pi", .unit = "bit", .min = 4, .max = 20});
     v("ramp_reset", ramp_reset, {.doc = "reset architecture: wrap [0,2pi) | centered [-pi,pi) | bipolar (-2pi,2pi)"});
-    v("gain", gain, {.doc = "per-tau integrator gain K", .min = 0.0, .max = 1.0, .min_open = true});
+    // K below 1e-6 (about 2^-20) would leave the rate integrator's 32-bit fixed-point gain under 12 bits.
+    v("gain", gain, {.doc = "per-tau integrator gain K", .min = 1e-6, .max = 1.0});
     v("output_rate_hz", output_rate_hz, {.doc = "rate of reported output samples", .unit = "Hz", .min = 1e-3,
                                           .max = 1e6});
   }
