@@ -133,6 +133,21 @@ TEST(InjectedSelfTest, MisreportsCrosstalkFromTheSummedDrive) {
   EXPECT_NEAR(turned.lower_rad_per_s, -h, 0.01 * h);
 }
 
+TEST(InjectedSelfTest, AGyroWithoutCrosstalkHasNoBand) {
+  // No crosstalk: the output follows the injected input everywhere. Near zero rate the ramp resets rarely
+  // (0.256 Hz per deg/h), which must not be read as a lock: no band is reported.
+  GyroConfig c = test::paper_gyro();
+  c.loop.output_rate_hz = 4000.0;
+  DeadbandOptions o;
+  o.from_rad_per_s = deg_per_h_to_rad_per_s(-40.0);
+  o.to_rad_per_s = deg_per_h_to_rad_per_s(40.0);
+  o.sweep_rate_rad_per_s2 = deg_per_h_to_rad_per_s(80.0 / 5.0);
+  const DeadbandResult r = run_deadband(c, o);
+  EXPECT_FALSE(r.raw.found);
+  EXPECT_FALSE(r.fit_ok);
+  EXPECT_EQ(r.source, "none");
+}
+
 TEST(InjectedSelfTest, OnTheSampleEngine) {
   // The same self-test sample by sample: the injector's DAC drives the adder before the Y-waveguide. Beyond the
   // phase engine's tolerance the noiseless ADC adds its own dead zone, LSB_ADC / (2 U0) of phase (PHYSICS.md

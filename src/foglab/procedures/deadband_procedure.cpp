@@ -62,12 +62,13 @@ FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, doubl
 // of biases around that, since a wrong count of resets in the window is a local minimum.
 SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult& r, const FitWindow& w) {
   SweptModelParams p{model.configured_scale(), 0.0};
+  if (p.scale == 0.0) p.scale = r.k_plateau;  // nothing configured: the plateau's k
   double lo = 0.0;
   double hi = 0.0;
-  if (!r.raw.found || !model.lock_interval(p, lo, hi) || !(hi > lo)) return p;
+  if (!r.raw.found || !(p.scale > 0.0) || !model.lock_interval(p, lo, hi) || !(hi > lo)) return p;
   const SweepRecord& rec = r.record;
   const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
-  p.scale = model.configured_scale() * raw_half / (0.5 * (hi - lo));
+  p.scale = p.scale * raw_half / (0.5 * (hi - lo));
   if (r.k_plateau > 0.0 && model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0) p.scale = r.k_plateau;  // linear
   model.lock_interval({p.scale, 0.0}, lo, hi);
   const double half = 0.5 * (hi - lo);
@@ -185,7 +186,10 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
 
   const SweptLoopModel model(c);
   const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
-  r.fit = fit_swept_model(model, r.record, initial_guess(model, r, window), window, r.raw.noise_rad_per_s);
+  const SweptModelParams start = initial_guess(model, r, window);
+  if (r.raw.found && start.scale > 0.0) {
+    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s);
+  }
   r.fit_ok = std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement

@@ -42,8 +42,13 @@ SweptLoopModel::SweptLoopModel(const GyroConfig& config) : config_(config) {
     }
     case CrosstalkModel::kNone:
     case CrosstalkModel::kCircuit:
-      throw InputError(located_message(config.source_file, 0, "crosstalk.model",
-                                       "the swept-loop fit needs a phase-domain crosstalk model (linear, sine or table)"));
+      // No phase-domain e(R) configured (none, or circuit crosstalk that only the sample engine shows): fit the
+      // paper's linear shape, its k unknown beforehand.
+      x.model = CrosstalkModel::kLinear;
+      x.k = 1.0;
+      configured_scale_ = 0.0;
+      max_slope_ = 1.0;
+      break;
   }
 }
 

@@ -37,7 +37,8 @@ class SweptLoopModel {
   // e0 and its largest slope, for step sizing and the lock rule.
   double shape(double ramp_phase_rad) const;
   double shape_max_slope() const { return max_slope_; }
-  // The scale s the configuration itself has (k, A or 1).
+  // The scale s the configuration itself has (k, A or 1); 0 when it configures no phase-domain e(R) (none, circuit),
+  // which the model then fits with the linear shape.
   double configured_scale() const { return configured_scale_; }
   // Input-rate lock interval [lower, upper] (rad/s) for scale s and bias b: the lock rule on s e0, shifted by -b.
   bool lock_interval(SweptModelParams p, double& lower_rad_per_s, double& upper_rad_per_s) const;

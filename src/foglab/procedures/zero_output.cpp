@@ -71,6 +71,16 @@ ZeroOutputReading read_zero_output(const SweepRecord& r, double slope_fraction) 
     z.from_resets = true;
     lo_bound = best_start;
     hi_bound = best_start + best_len;
+    // A run without resets is a lock only if the output did not follow the input there (a slow loop without any
+    // crosstalk also resets rarely near zero rate): the slope over its central half must stay below the fraction
+    // of the sweep rate, allowing 3 standard errors of noise.
+    if (best_len >= 8) {
+      const std::size_t a = best_start + best_len / 4;
+      const std::size_t b = best_start + best_len - best_len / 4;
+      const double m = static_cast<double>(b - a);
+      const double se = z.noise_rad_per_s * std::sqrt(12.0 / (m * (m * m - 1.0))) / r.block_s;
+      if (std::abs(slope(r, a, b, r.output_rad_per_s)) > slope_fraction * s_abs + 3.0 * se) best_len = 0;
+    }
   } else {
     if (n < w + 2) return z;
     // locked[i]: the window centred on block i is locked.
