@@ -84,8 +84,8 @@ class DelimitedLogReader final : public LogReader {
     });
     if (numeric) {
       for (std::size_t i = 0; i < names.size(); ++i) columns_.push_back(std::to_string(i));
-      pending_ = std::string(first);
-      pending_line_ = lines_.line_number();
+      headerless_ = true;
+      lines_.unread();  // the first row is data
     } else {
       for (std::size_t i = 0; i < names.size(); ++i) {
         if (names[i].empty()) {
@@ -116,17 +116,9 @@ class DelimitedLogReader final : public LogReader {
     std::size_t rows = 0;
     while (rows < capacity) {
       std::string_view line;
-      long number = 0;
-      if (!pending_.empty()) {
-        held_ = std::move(pending_);
-        pending_.clear();
-        line = held_;
-        number = pending_line_;
-      } else {
-        if (!lines_.next(line)) break;
-        number = lines_.line_number();
-        if (skippable(line)) continue;
-      }
+      if (!lines_.next(line)) break;
+      const long number = lines_.line_number();
+      if (skippable(line)) continue;
       parse_row(line, number);
       for (std::size_t c = 0; c < width; ++c) out[rows * width + c] = values_[selected_[c]];
       row_lines_.push_back(number);
@@ -144,16 +136,14 @@ class DelimitedLogReader final : public LogReader {
     if (count != expected) {
       throw InputError(located_message(path_, number, "",
                                        "ragged row: " + std::to_string(count) + " fields where the " +
-                                           (pending_line_ ? "first row has " : "header has ") +
+                                           (headerless_ ? "first row has " : "header has ") +
                                            std::to_string(expected)));
     }
   }
 
   LineSource lines_;
   Delimiter delimiter_ = Delimiter::kComma;
-  std::string pending_;  // a headerless file's first row, read while looking for the header
-  std::string held_;
-  long pending_line_ = 0;
+  bool headerless_ = false;  // columns named by index, the first row being data
   std::vector<char> wanted_;
   std::vector<double> values_;
   bool wanted_once_ = false;

@@ -33,8 +33,7 @@ class JsonLinesLogReader final : public LogReader {
       if (value.is_number()) columns_.push_back(key);
     }
     if (columns_.empty()) throw InputError(located_message(path, number, "", "the first object has no numeric field"));
-    pending_ = std::string(first);
-    pending_line_ = number;
+    lines_.unread();  // the first object is data too
   }
 
   std::size_t read(std::span<double> out) override {
@@ -44,17 +43,9 @@ class JsonLinesLogReader final : public LogReader {
     std::size_t rows = 0;
     while (rows < capacity) {
       std::string_view line;
-      long number = 0;
-      if (!pending_.empty()) {
-        held_ = std::move(pending_);
-        pending_.clear();
-        line = held_;
-        number = pending_line_;
-      } else {
-        if (!lines_.next(line)) break;
-        number = lines_.line_number();
-        if (blank(line)) continue;
-      }
+      if (!lines_.next(line)) break;
+      const long number = lines_.line_number();
+      if (blank(line)) continue;
       const nlohmann::ordered_json j = parse(line, number);
       for (std::size_t c = 0; c < width; ++c) {
         const std::string& key = columns_[selected_[c]];
@@ -84,9 +75,6 @@ class JsonLinesLogReader final : public LogReader {
   }
 
   LineSource lines_;
-  std::string pending_;
-  std::string held_;
-  long pending_line_ = 0;
 };
 
 }  // namespace

@@ -38,6 +38,11 @@ bool LineSource::refill() {
 }
 
 bool LineSource::next(std::string_view& line) {
+  if (replay_) {  // the buffer has not moved since last_ was handed out
+    replay_ = false;
+    line = last_;
+    return true;
+  }
   std::size_t scanned = begin_;
   for (;;) {
     const char* start = buffer_.data() + scanned;
@@ -50,6 +55,7 @@ bool LineSource::next(std::string_view& line) {
       begin_ = pos + 1;
       ++line_;
       unterminated_ = false;
+      last_ = line;
       return true;
     }
     const std::size_t offset = end_ - begin_;
@@ -61,6 +67,7 @@ bool LineSource::next(std::string_view& line) {
       begin_ = end_;
       ++line_;
       unterminated_ = true;
+      last_ = line;
       return true;
     }
     scanned = begin_ + offset;

@@ -17,6 +17,9 @@ class LineSource {
   LineSource& operator=(const LineSource&) = delete;
 
   bool next(std::string_view& line);
+  // Hands the line last returned back: the following next() returns it again, with its number (one line deep).
+  // A reader that had to look at a first row to know the file's shape keeps no copy of it.
+  void unread() { replay_ = true; }
   long line_number() const { return line_; }
   // True when the last line returned had no '\n' (the file ended inside it).
   bool last_line_unterminated() const { return unterminated_; }
@@ -32,6 +35,8 @@ class LineSource {
   bool eof_ = false;
   bool unterminated_ = false;
   long line_ = 0;
+  std::string_view last_;
+  bool replay_ = false;
 };
 
 }  // namespace foglab
