@@ -18,6 +18,7 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/loop/lock_detector.hpp"
 #include "foglab/loop/lock_theory.hpp"
+#include "lock_run.hpp"
 #include "test_gyro.hpp"
 
 namespace foglab {
@@ -168,12 +169,7 @@ INSTANTIATE_TEST_SUITE_P(Points, SineClosedForm,
 
 // Runs at phi_s = factor * (lock edge) and reports the lock detector's verdict over the second half.
 bool locked_at(const GyroConfig& c, double phi, std::int64_t steps) {
-  PhaseEngine e = engine_at_phase(c, phi);
-  e.advance(steps / 2);
-  LockDetector lock;
-  lock.start(e.unwrapped_ramp_rad(), e.total_resets());
-  e.advance(steps - steps / 2);
-  return lock.locked(e.unwrapped_ramp_rad(), e.total_resets());
+  return test::locked_in_second_half(engine_at_phase(c, phi), steps);
 }
 
 TEST(PhaseEngine, LockEdgesOfEachArchitecture) {

@@ -20,6 +20,7 @@
 #include "foglab/loop/lock_detector.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "lock_run.hpp"
 
 namespace foglab {
 namespace {
@@ -165,12 +166,7 @@ double measured_phase(SampleEngine& e, int cycles, double period_taus) {
 }
 
 bool locked_at(const GyroConfig& c, double phi, std::int64_t steps) {
-  SampleEngine e = engine_at_phase(c, phi);
-  e.advance(steps / 2);
-  LockDetector lock;
-  lock.start(e.unwrapped_ramp_rad(), e.total_resets());
-  e.advance(steps - steps / 2);
-  return lock.locked(e.unwrapped_ramp_rad(), e.total_resets());
+  return test::locked_in_second_half(engine_at_phase(c, phi), steps);
 }
 
 TEST(SampleEngineClosedLoop, QuadraticCouplingMatchesTheLinearClosedForms) {
