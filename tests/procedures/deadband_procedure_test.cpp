@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +75,60 @@ TEST(InjectedSelfTest, FindsTheSineBand) {
   expect_band(c, r, o);
 }
 
+// With white noise the locked ramp fluctuates by sigma_R = sigma_phi / sqrt(2 k) and leaves lock early, at a random
+// time; the fit of the ramp's density (swept_loop_model.hpp) models that. Over M seeds the mean fitted half width
+// and centre must match the closed form within t_{M-1, 0.995} = 4.03 standard errors of the seeds' own scatter (plus
+// the noise-free model's tolerance), and the fit's reported standard deviation must agree with that scatter within
+// the 99 % range of a sample standard deviation from M = 6 values (ratio 0.4 to 2.5).
+void expect_noisy_band(GyroConfig c, double sigma_r_rad) {
+  const DerivedQuantities d = derive(c);
+  const double sigma_phi = sigma_r_rad * std::sqrt(2.0 * c.crosstalk.k);
+  c.noise.arw_deg_per_sqrt_h = sigma_phi * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
+  const auto band = lock_interval_rate_rad_per_s(c);
+  ASSERT_TRUE(band.has_value());
+  const double half = 0.5 * (band->upper_rad - band->lower_rad);
+  const double center = 0.5 * (band->upper_rad + band->lower_rad);
+  DeadbandOptions o = injected_over(c, 60.0 * d.tau_s / c.crosstalk.k);
+  o.block_s = 60.0 * d.tau_s / c.crosstalk.k / 1000.0;
+  constexpr int kSeeds = 6;
+  std::vector<double> halves;
+  std::vector<double> centers;
+  double reported_sd = 0.0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    c.noise.seed = seed;
+    const DeadbandResult r = run_deadband(c, o);
+    ASSERT_TRUE(r.fit_ok) << seed;
+    EXPECT_EQ(r.fit_model, "noise-aware");
+    EXPECT_NEAR(r.locked_spread_rad, sigma_r_rad, 0.15 * sigma_r_rad);  // D read from the record's noise
+    halves.push_back(0.5 * (r.upper_rad_per_s - r.lower_rad_per_s));
+    centers.push_back(0.5 * (r.upper_rad_per_s + r.lower_rad_per_s));
+    reported_sd += r.fit_half_width_sd_rad_per_s / kSeeds;
+  }
+  auto mean_sd = [](const std::vector<double>& v, double& mean, double& sd) {
+    mean = 0.0;
+    for (double x : v) mean += x / static_cast<double>(v.size());
+    double ss = 0.0;
+    for (double x : v) ss += (x - mean) * (x - mean);
+    sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  };
+  double h_mean = 0.0;
+  double h_sd = 0.0;
+  double c_mean = 0.0;
+  double c_sd = 0.0;
+  mean_sd(halves, h_mean, h_sd);
+  mean_sd(centers, c_mean, c_sd);
+  const double model_tol = 2.0 * c.crosstalk.k / c.loop.gain * half + o.sweep_rate_rad_per_s2 * o.block_s;
+  EXPECT_NEAR(h_mean, half, 4.03 * h_sd / std::sqrt(kSeeds) + model_tol) << "sd " << h_sd / half;
+  EXPECT_NEAR(c_mean, center, 4.03 * c_sd / std::sqrt(kSeeds) + model_tol) << "sd " << c_sd / half;
+  EXPECT_GT(reported_sd, 0.4 * h_sd);
+  EXPECT_LT(reported_sd, 2.5 * h_sd);
+  // The scatter itself is a few per cent of the band: the test has teeth.
+  EXPECT_LT(h_sd, 0.1 * half);
+}
+
+TEST(InjectedSelfTest, FindsTheBipolarBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kBipolar), 0.15); }
+TEST(InjectedSelfTest, FindsTheCenteredBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kCentered), 0.1); }
+TEST(InjectedSelfTest, FindsTheWrapBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kWrap), 0.1); }
 TEST(InjectedSelfTest, ATrueRateShiftsTheInjectedBandByItself) {
   // lower/upper are input rates (true + injected): a true rotation inside the test leaves them where they were.
   const GyroConfig c = fast_gyro(RampReset::kBipolar);

@@ -76,6 +76,12 @@ nlohmann::ordered_json to_json(const GyroConfig& c, const DeadbandResult& r, con
   fit["half_width_sd_deg_per_h"] = dph(r.fit_half_width_sd_rad_per_s);
   fit["residual_rms_deg_per_h"] = dph(r.fit.residual_rms_rad_per_s);
   fit["iterations"] = r.fit.iterations;
+  fit["model"] = r.fit_model;
+  fit["locked_ramp_spread_rad"] = r.locked_spread_rad;
+  fit["exit_time_sd_s"] = r.exit_time_sd_s;
+  // The ARW the record's noise shows: sigma_phi = sqrt(2 D tau) per transit time, N = sigma_phi sqrt(tau) / K_s.
+  fit["arw_estimate_deg_per_sqrt_h"] =
+      std::sqrt(2.0 * r.diffusion_rad2_per_s * d.tau_s) * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
   fit["initial_ramp_rad"] = r.fit.window.initial_ramp_rad;
   fit["window_start_s"] = r.record.size() ? r.record.time_s[r.fit.window.first] - 0.5 * r.record.block_s : 0.0;
   fit["window_end_s"] =

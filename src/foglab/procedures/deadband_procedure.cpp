@@ -101,6 +101,23 @@ SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult
   return best;
 }
 
+// The ramp's diffusion constant from the block noise outside the locked core (inside it, blocks longer than tau/k
+// see less noise): sigma_b from the block-to-block differences, robustly (1.4826 MAD / sqrt 2), leaving out the
+// blocks with a reset and their neighbours, where the sawtooth jumps.
+double ramp_diffusion(const SweepRecord& rec, const ZeroOutputReading& raw, double ks, double tau) {
+  std::vector<double> diffs;
+  for (std::size_t i = 1; i + 1 < rec.size(); ++i) {
+    if (raw.found && i + 1 >= raw.core_first && i <= raw.core_last) continue;
+    if (rec.resets[i - 1] + rec.resets[i] + rec.resets[i + 1] != 0) continue;
+    diffs.push_back(std::abs(rec.output_rad_per_s[i] - rec.output_rad_per_s[i - 1]));
+  }
+  if (diffs.size() < 8) return 0.0;
+  auto mid = diffs.begin() + static_cast<std::ptrdiff_t>(diffs.size() / 2);
+  std::nth_element(diffs.begin(), mid, diffs.end());
+  const double sigma_b = 1.4826 * *mid / std::sqrt(2.0);
+  return sigma_b * sigma_b * ks * ks * rec.block_s / (2.0 * tau * tau);
+}
+
 }  // namespace
 
 // Runs the engine over the sweep and keeps block means of input (true + nominal injected) and output.
@@ -184,12 +201,29 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   r.raw = read_zero_output(r.record);
   r.k_plateau = k_from_plateau(r.raw, d.tau_s);
 
-  const SweptLoopModel model(c);
+  SweptLoopModel model(c);
   const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
   const SweptModelParams start = initial_guess(model, r, window);
+  // White noise makes the ramp diffuse (D = sigma_phi^2 / (2 tau)); the block noise tells sigma_phi: unlocked, a
+  // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
+  // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
+  // lock as a narrower band: it only starts the fit of the ramp density, which models them.
+  r.diffusion_rad2_per_s = ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
+  model.set_diffusion(r.diffusion_rad2_per_s, start.scale);
+  const bool noisy = start.scale > 0.0 && model.locked_spread_rad(start.scale) >= SweptLoopModel::kMinSpreadRad;
+  model.set_diffusion(0.0, 0.0);
   if (r.raw.found && start.scale > 0.0) {
-    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s);
+    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100);
   }
+  if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {
+    model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
+    model.prepare_schedule(r.record, r.fit.window.first, r.fit.window.last, r.fit.window.initial_ramp_rad,
+                           r.fit.params);
+    r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30);
+    r.fit_model = "noise-aware";
+  }
+  model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
+  r.locked_spread_rad = model.locked_spread_rad(r.fit.params.scale);
   r.fit_ok = std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
@@ -201,6 +235,19 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     double hi_p = 0.0;
     model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
     r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
+    if (r.fit_model == "noise-aware") {
+      // The exit from lock (and, as a stand-in of the same physics, the entry) comes at a random time with the
+      // standard deviation sigma_t of the density model's first-reset time; either moves the edge the fit reads by
+      // S sigma_t, and the half width and centre by S sigma_t / sqrt 2 each. The residuals of one record cannot show
+      // this, so it is added to the fit's own uncertainty.
+      const double sigma_t = model.first_reset_time_sd_s(r.record, r.fit.window.first, r.fit.window.last,
+                                                         r.fit.window.initial_ramp_rad, r.fit.params,
+                                                         (r.raw.core_first + r.raw.core_last) / 2);
+      const double timing = std::abs(r.raw.sweep_rate_rad_per_s2) * sigma_t / std::sqrt(2.0);
+      r.exit_time_sd_s = sigma_t;
+      r.fit_half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, timing);
+      r.fit.bias_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, timing);
+    }
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
     r.upper_rad_per_s = r.fit_upper_rad_per_s;
     r.source = "fit";

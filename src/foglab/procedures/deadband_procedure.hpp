@@ -58,6 +58,11 @@ struct DeadbandResult {
   std::optional<double> theory_lower_rad_per_s;
   std::optional<double> theory_upper_rad_per_s;
   double eq10_half_width_rad_per_s = 0.0;  // turntable only
+  // The ramp's diffusion constant estimated from the record's noise (0: no noise seen), and the fit model it chose.
+  double diffusion_rad2_per_s = 0.0;
+  double locked_spread_rad = 0.0;            // sqrt(D tau / k) at the fitted scale
+  double exit_time_sd_s = 0.0;               // the noise-aware model's spread of the exit time
+  std::string fit_model = "deterministic";  // or "noise-aware" (the ramp density, swept_loop_model.hpp)
   SweepRecord record;
 };
 

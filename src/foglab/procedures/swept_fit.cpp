@@ -28,7 +28,7 @@ Eigen::VectorXd huber_weights(const Eigen::VectorXd& r, double c) {
 }  // namespace
 
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial,
-                         FitWindow w, double noise_rad_per_s) {
+                         FitWindow w, double noise_rad_per_s, int max_iterations) {
   w.last = std::min(w.last, rec.size());
   SweptFit fit;
   fit.window = w;
@@ -42,7 +42,9 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   };
   const Eigen::Vector3d typical(std::max(std::abs(initial.scale), 1e-30),
                                 std::max(std::abs(initial.bias_rad_per_s), 1e-12), 1e-2);
-  auto jacobian = [&](const Eigen::Vector3d& x) {
+  // Central differences; forward ones for the density model, whose predictions cost 30x more.
+  const bool forward = model.diffusion() > 0.0;
+  auto jacobian = [&](const Eigen::Vector3d& x, const Eigen::VectorXd& at_x) {
     Eigen::MatrixXd jac(n, 3);
     for (int j = 0; j < 3; ++j) {
       const double h = 1e-4 * std::max(std::abs(x[j]), typical[j]);
@@ -50,7 +52,7 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
       Eigen::Vector3d xm = x;
       xp[j] += h;
       xm[j] -= h;
-      jac.col(j) = (eval(xp) - eval(xm)) / (2.0 * h);
+      jac.col(j) = forward ? Eigen::VectorXd((eval(xp) - at_x) / h) : Eigen::VectorXd((eval(xp) - eval(xm)) / (2.0 * h));
     }
     return jac;
   };
@@ -60,8 +62,8 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   const double c_huber = 2.5 * std::max(noise_rad_per_s, 1e-15);
   double cost = huber_cost(data - model_out, c_huber);
   double lambda = 1e-3;
-  Eigen::MatrixXd jac = jacobian(x);
-  for (fit.iterations = 0; fit.iterations < 100; ++fit.iterations) {
+  Eigen::MatrixXd jac = jacobian(x, model_out);
+  for (fit.iterations = 0; fit.iterations < max_iterations; ++fit.iterations) {
     const Eigen::VectorXd res = data - model_out;
     const Eigen::VectorXd wt = huber_weights(res, c_huber);
     const Eigen::Matrix3d jtj = jac.transpose() * wt.asDiagonal() * jac;
@@ -71,6 +73,7 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
       Eigen::Matrix3d a = jtj;
       a.diagonal() *= 1.0 + lambda;
       const Eigen::Vector3d step = a.ldlt().solve(jtr);
+      const Eigen::Vector3d xo = x;
       Eigen::Vector3d xn = x + step;
       xn[2] = std::clamp(xn[2], w.initial_ramp_rad - w.initial_ramp_span_rad, w.initial_ramp_rad + w.initial_ramp_span_rad);
       const Eigen::VectorXd trial = eval(xn);
@@ -82,7 +85,13 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
         cost = c;
         lambda = std::max(lambda / 10.0, 1e-12);
         improved = true;
-        if (gain < 1e-12 || step.cwiseQuotient(typical).cwiseAbs().maxCoeff() < 1e-10) fit.converged = true;
+        // Converged when the step is a hundredth of each parameter's standard error (sigma^2 (J^T W J)^-1, sigma^2
+        // from the cost), or the cost stops moving.
+        const Eigen::Vector3d se =
+            (2.0 * cost / std::max(1.0, static_cast<double>(n) - 3.0) * jtj.inverse().diagonal()).cwiseAbs().cwiseSqrt();
+        bool small = true;
+        for (int j = 0; j < 3; ++j) small = small && std::abs(xn[j] - xo[j]) <= 1e-2 * se[j];
+        if (gain < 1e-12 || small) fit.converged = true;
       } else {
         lambda *= 10.0;
       }
@@ -91,25 +100,45 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
       fit.converged = true;
       break;
     }
-    jac = jacobian(x);
+    jac = jacobian(x, model_out);
   }
   fit.params = {x[0], x[1]};
   const Eigen::VectorXd res = data - model_out;
   fit.residual_rms_rad_per_s = std::sqrt(res.squaredNorm() / static_cast<double>(n));
   fit.window.initial_ramp_rad = x[2];
-  // Huber's covariance: (sum psi^2 / (n - p)) / (fraction of inliers)^2 (J^T W J)^-1.
-  double psi2 = 0.0;
-  double inliers = 0.0;
+  // The M-estimator's sandwich covariance A^-1 B A^-1: A = sum psi'(r_i) J_i J_i^T (psi' = 1 within Huber's threshold,
+  // 0 beyond), B the long-run covariance of the scores g_i = psi(r_i) J_i with Bartlett weights 1 - l / (L + 1) up
+  // to lag L (Newey-West). The residuals are not independent: the ramp's noise is correlated over the lock time
+  // constant tau / (s max|e0'|), and with noise the exit from lock comes at a random time, which moves a whole run
+  // of blocks. L spans twice that time constant (at least 5 blocks, at most half the window).
+  const Eigen::MatrixXd j = jacobian(x, model_out);
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::MatrixXd g(n, 3);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double a = std::abs(res[i]);
-    psi2 += a <= c_huber ? a * a : c_huber * c_huber;
-    inliers += a <= c_huber ? 1.0 : 0.0;
+    const double r = res[i];
+    const bool inside = std::abs(r) <= c_huber;
+    if (inside) a += j.row(i).transpose() * j.row(i);
+    g.row(i) = (inside ? r : std::copysign(c_huber, r)) * j.row(i);
   }
-  const double frac = std::max(inliers / static_cast<double>(n), 1.0 / static_cast<double>(n));
-  const double sigma2 = psi2 / std::max<double>(1.0, static_cast<double>(n) - 3.0) / (frac * frac);
-  const Eigen::MatrixXd j = jacobian(x);
-  const Eigen::VectorXd wt = huber_weights(res, c_huber);
-  const Eigen::Matrix3d cov = sigma2 * (j.transpose() * wt.asDiagonal() * j).inverse();
+  const double t_lock = model.lock_time_constant_s(x[0]);
+  const auto lag_max = static_cast<Eigen::Index>(
+      std::clamp(std::ceil(2.0 * t_lock / rec.block_s), 5.0, std::max(5.0, 0.5 * static_cast<double>(n))));
+  Eigen::Matrix3d b = g.transpose() * g;
+  for (Eigen::Index l = 1; l <= lag_max && l < n; ++l) {
+    const Eigen::Matrix3d c = g.topRows(n - l).transpose() * g.bottomRows(n - l);
+    b += (1.0 - static_cast<double>(l) / static_cast<double>(lag_max + 1)) * (c + c.transpose());
+  }
+  // An initial ramp held at the edge of its range is not a free parameter: leave it out of the covariance.
+  const bool pinned = w.initial_ramp_span_rad <= 0.0 ||
+                      std::abs(std::abs(x[2] - w.initial_ramp_rad) - w.initial_ramp_span_rad) < 1e-9 * (1.0 + w.initial_ramp_span_rad);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  if (pinned) {
+    const Eigen::Matrix2d a_inv = a.topLeftCorner<2, 2>().inverse();
+    cov.topLeftCorner<2, 2>() = a_inv * b.topLeftCorner<2, 2>() * a_inv;
+  } else {
+    const Eigen::Matrix3d a_inv = a.inverse();
+    cov = a_inv * b * a_inv;
+  }
   fit.scale_sd = std::sqrt(std::max(cov(0, 0), 0.0));
   fit.bias_sd_rad_per_s = std::sqrt(std::max(cov(1, 1), 0.0));
   return fit;

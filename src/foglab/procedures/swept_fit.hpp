@@ -11,7 +11,9 @@
 // The loss is Huber's (quadratic within 2.5 sigma of the block noise, linear beyond): with noise the exit from lock
 // comes early and at a random time (the locked ramp fluctuates by sigma_phi / sqrt(2 k)), and the few blocks around
 // it must not outweigh the plateau and the decay into lock. Levenberg-Marquardt (IRLS weights) with central
-// differences; Huber's covariance (sum psi^2 / (n - p)) / (inlier fraction)^2 (J^T W J)^-1.
+// differences, stopping when a step is a hundredth of each standard error. The covariance is the M-estimator's
+// sandwich with a Newey-West long-run score covariance (see the .cpp): the residuals are correlated over the lock
+// time constant, and with noise the exit from lock comes at a random time.
 #pragma once
 
 #include "foglab/procedures/swept_loop_model.hpp"
@@ -37,6 +39,6 @@ struct SweptFit {
 
 // noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it).
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& record, SweptModelParams initial,
-                         FitWindow window, double noise_rad_per_s);
+                         FitWindow window, double noise_rad_per_s, int max_iterations = 100);
 
 }  // namespace foglab

@@ -8,6 +8,7 @@
 #include "foglab/core/error.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/plant/crosstalk.hpp"
+#include "foglab/procedures/ramp_density.hpp"
 
 namespace foglab {
 
@@ -50,6 +51,11 @@ SweptLoopModel::SweptLoopModel(const GyroConfig& config) : config_(config) {
       max_slope_ = 1.0;
       break;
   }
+  // max |e0| over the ramp's range, for the density model's step size.
+  const double lo = config_.loop.ramp_reset == RampReset::kWrap ? 0.0 : -kTwoPi;
+  const double hi = config_.loop.ramp_reset == RampReset::kCentered ? kPi : kTwoPi;
+  max_abs_shape_ = 0.0;
+  for (int i = 0; i <= 1024; ++i) max_abs_shape_ = std::max(max_abs_shape_, std::abs(shape(lo + (hi - lo) * i / 1024.0)));
 }
 
 double SweptLoopModel::shape(double r) const { return crosstalk_error_rad(config_.crosstalk, config_.table_data, r); }
@@ -81,39 +87,163 @@ std::vector<double> SweptLoopModel::predict(const SweepRecord& rec, SweptModelPa
   return predict(rec, p, 0, rec.size(), 0.0);
 }
 
+namespace {
+
+// The input at time t: linear interpolation between block centres, held outside.
+double input_at(const SweepRecord& rec, double t) {
+  const std::size_t n = rec.size();
+  if (n < 2 || t <= rec.time_s.front()) return rec.input_rad_per_s.front();
+  if (t >= rec.time_s.back()) return rec.input_rad_per_s.back();
+  const double u = (t - rec.time_s.front()) / rec.block_s;
+  const auto i = std::min(static_cast<std::size_t>(u), n - 2);
+  const double w = u - static_cast<double>(i);
+  return rec.input_rad_per_s[i] + w * (rec.input_rad_per_s[i + 1] - rec.input_rad_per_s[i]);
+}
+
+double max_abs_input(const SweptRecordView& v, double bias) {
+  double m = 0.0;
+  for (std::size_t i = v.first; i < v.last; ++i) m = std::max(m, std::abs(v.record.input_rad_per_s[i] + bias));
+  return m;
+}
+
+// Sub-steps per block: the step at most h_target, and at most 2e5 steps per prediction (a fit that wanders to absurd
+// parameters must stay cheap, and is rejected).
+int sub_steps(const SweptRecordView& v, double h_target) {
+  const double max_sub = std::max(1.0, 2e5 / static_cast<double>(v.last - v.first));
+  return static_cast<int>(std::clamp(std::ceil(v.record.block_s / h_target), 1.0, max_sub));
+}
+
+}  // namespace
+
+void SweptLoopModel::set_diffusion(double diffusion, double reference_scale) {
+  diffusion_ = diffusion;
+  reference_scale_ = reference_scale;
+}
+
+double SweptLoopModel::locked_spread_rad(double scale) const {
+  const double slope = std::max(std::abs(scale) * max_slope_, 1e-30);
+  return std::sqrt(diffusion_ * tau_s_ / slope);
+}
+
 std::vector<double> SweptLoopModel::predict(const SweepRecord& rec, SweptModelParams p, std::size_t first,
                                             std::size_t last, double initial_ramp_rad) const {
-  const std::size_t n = rec.size();
-  last = std::min(last, n);
-  std::vector<double> out(last > first ? last - first : 0, 0.0);
-  if (out.empty()) return out;
+  last = std::min(last, rec.size());
+  if (last <= first) return {};
+  const SweptRecordView view{rec, first, last, initial_ramp_rad};
+  if (diffusion_ > 0.0 && locked_spread_rad(reference_scale_) >= kMinSpreadRad) return predict_density(view, p);
+  return predict_deterministic(view, p);
+}
+
+void SweptLoopModel::prepare_schedule(const SweepRecord& rec, std::size_t first, std::size_t last,
+                                      double initial_ramp_rad, SweptModelParams reference) {
+  schedule_.clear();
+  last = std::min(last, rec.size());
+  if (last <= first || diffusion_ <= 0.0) return;
+  std::vector<int> schedule;
+  predict_density({rec, first, last, initial_ramp_rad}, reference, &schedule);
+  schedule_ = std::move(schedule);
+  schedule_first_ = first;
+}
+
+double SweptLoopModel::first_reset_time_sd_s(const SweepRecord& rec, std::size_t first, std::size_t last,
+                                             double initial_ramp_rad, SweptModelParams p, std::size_t from) const {
+  last = std::min(last, rec.size());
+  if (last <= first || diffusion_ <= 0.0) return 0.0;
+  std::vector<double> survival;
+  predict_density({rec, first, last, initial_ramp_rad}, p, nullptr, &survival);
+  // f = -dS/dt over the blocks; the moments of the part of it inside the record, when most of it is.
+  double m0 = 0.0;
+  double m1 = 0.0;
+  double m2 = 0.0;
+  double prev = 1.0;
+  for (std::size_t i = 0; i < survival.size(); ++i) {
+    const double f = first + i >= from ? std::max(prev - survival[i], 0.0) : 0.0;
+    const double t = rec.time_s[first + i];
+    m0 += f;
+    m1 += f * t;
+    m2 += f * t * t;
+    prev = survival[i];
+  }
+  // Most of what survived to `from` must reset inside the blocks.
+  const std::size_t k = std::min(from - std::min(from, first), survival.size());
+  const double alive = k == 0 ? 1.0 : survival[k - 1];
+  if (m0 < 0.5 * alive) return 0.0;
+  const double mean = m1 / m0;
+  return std::sqrt(std::max(m2 / m0 - mean * mean, 0.0));
+}
+
+std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, SweptModelParams p,
+                                                    std::vector<int>* schedule_out,
+                                                    std::vector<double>* survival_out) const {
+  const SweepRecord& rec = v.record;
+  std::vector<double> out(v.last - v.first, 0.0);
+  const RampReset arch = config_.loop.ramp_reset;
+  const double span = arch == RampReset::kBipolar ? 2.0 * kTwoPi : kTwoPi;
+  // Cells a third of the locked spread wide (between 128 and 2048 of them).
+  const double spread = locked_spread_rad(reference_scale_);
+  const int cells = static_cast<int>(std::clamp(std::ceil(3.0 * span / spread), 128.0, 2048.0));
+  const double s = p.scale;
+  RampDensity density(arch, [&](double r) { return s * shape(r); }, cells, survival_out != nullptr);
+  density.set_gaussian(v.initial_ramp_rad, 0.0);
+  // Steps: a drift of at most two cells per step (Crank-Nicolson is stable beyond, but smears the sawtooth), 1/20 of
+  // the lock time constant, half a block. The schedule held from prepare_schedule(), else sized for the fastest
+  // drift anywhere (or, making the schedule, where the density is, with a margin of 1.5).
+  const bool held = schedule_out == nullptr && !schedule_.empty() && schedule_first_ == v.first &&
+                    schedule_.size() == v.last - v.first;
+  const double t_lock = tau_s_ / std::max(std::abs(reference_scale_) * max_slope_, 1e-30);
+  const double v_max = (ks_ * max_abs_input(v, 0.0) + std::abs(reference_scale_) * max_abs_shape_) / tau_s_;
+  auto steps_for = [&](double speed) {
+    return sub_steps(v, std::min({2.0 * density.cell_width_rad() / std::max(speed, 1e-30), t_lock / 20.0,
+                                  rec.block_s / 2.0}));
+  };
+  const int uniform = steps_for(v_max);
+  double t = rec.time_s[v.first] - 0.5 * rec.block_s;
+  double e_prev = density.mean_error_rad();
+  int steps = 0;
+  for (std::size_t i = v.first; i < v.last; ++i) {
+    int sub = uniform;
+    if (held) sub = schedule_[i - v.first];
+    if (schedule_out) {
+      const double phi = ks_ * (input_at(rec, t) + p.bias_rad_per_s);
+      sub = std::min(uniform, steps_for(1.5 * density.max_speed_rad_per_s(phi, tau_s_, 1e-3)));
+      schedule_out->push_back(sub);
+    }
+    const double h = rec.block_s / sub;
+    double e_sum = 0.0;
+    double in_sum = 0.0;
+    for (int k = 0; k < sub; ++k) {
+      const double in_mid = input_at(rec, t + 0.5 * h) + p.bias_rad_per_s;
+      density.step(ks_ * in_mid, h, tau_s_, diffusion_, steps < 2);
+      ++steps;
+      const double e_next = density.mean_error_rad();
+      e_sum += 0.5 * (e_prev + e_next);
+      in_sum += in_mid;
+      e_prev = e_next;
+      t += h;
+    }
+    out[i - v.first] = (in_sum + e_sum / ks_) / sub;
+    if (survival_out) survival_out->push_back(density.mass());
+  }
+  return out;
+}
+
+std::vector<double> SweptLoopModel::predict_deterministic(const SweptRecordView& v, SweptModelParams p) const {
+  const SweepRecord& rec = v.record;
+  const std::size_t first = v.first;
+  const std::size_t last = v.last;
+  std::vector<double> out(last - first, 0.0);
   const double block = rec.block_s;
   const RampReset arch = config_.loop.ramp_reset;
-  double max_input = 0.0;
-  for (std::size_t i = first; i < last; ++i) {
-    max_input = std::max(max_input, std::abs(rec.input_rad_per_s[i] + p.bias_rad_per_s));
-  }
+  const double max_input = max_abs_input(v, p.bias_rad_per_s);
   // Step: 1/40 of the lock time constant, 1/100 of the fastest reset period, at most 1/4 block.
   const double slope = std::max(std::abs(p.scale) * max_slope_, 1e-30);
   const double t_lock = tau_s_ / slope;
   const double t_reset = kTwoPi * tau_s_ / std::max(ks_ * max_input, 1e-30);
-  const double h_target = std::min({t_lock / 40.0, t_reset / 100.0, block / 4.0});
-  // At most 2e5 steps per prediction: a fit that wanders to absurd parameters must stay cheap (and is rejected).
-  const double max_sub = std::max(1.0, 2e5 / static_cast<double>(last - first));
-  const int sub = static_cast<int>(std::clamp(std::ceil(block / h_target), 1.0, max_sub));
+  const int sub = sub_steps(v, std::min({t_lock / 40.0, t_reset / 100.0, block / 4.0}));
   const double h = block / sub;
-
-  auto input_at = [&](double t) {  // linear interpolation between block centres, held outside
-    if (n < 2 || t <= rec.time_s.front()) return rec.input_rad_per_s.front();
-    if (t >= rec.time_s.back()) return rec.input_rad_per_s.back();
-    const double u = (t - rec.time_s.front()) / block;
-    const auto i = std::min(static_cast<std::size_t>(u), n - 2);
-    const double w = u - static_cast<double>(i);
-    return rec.input_rad_per_s[i] + w * (rec.input_rad_per_s[i + 1] - rec.input_rad_per_s[i]);
-  };
-  // dR/dt
+  auto input = [&](double t) { return input_at(rec, t); };
   auto rhs = [&](double t, double r) {
-    return -(ks_ * (input_at(t) + p.bias_rad_per_s) + p.scale * shape(r)) / tau_s_;
+    return -(ks_ * (input(t) + p.bias_rad_per_s) + p.scale * shape(r)) / tau_s_;
   };
   auto rk4 = [&](double t0, double r0, double dt) {
     const double k1 = rhs(t0, r0);
@@ -130,7 +260,7 @@ std::vector<double> SweptLoopModel::predict(const SweepRecord& rec, SweptModelPa
     top = kPi;
     bottom = -kPi;
   }
-  double r = initial_ramp_rad;
+  double r = v.initial_ramp_rad;
   double wraps = 0.0;
   double t = rec.time_s[first] - 0.5 * block;
   for (std::size_t i = first; i < last; ++i) {
