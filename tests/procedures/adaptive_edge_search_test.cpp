@@ -45,5 +45,27 @@ TEST(AdaptiveEdgeSearch, ThePapersGyro) {
   expect_found(load_gyro_config(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml"));
 }
 
+TEST(AdaptiveEdgeSearch, OnTheSampleEngine) {
+  // The same search sample by sample: the injector's DAC drives the adder. Beyond the 2 % the noiseless ADC adds its
+  // dead zone, LSB_ADC / (2 U0) of phase (PHYSICS.md section 6), to each edge.
+  GyroConfig c = test::linear_gyro(1e-4, RampReset::kBipolar, 15);
+  c.loop.output_rate_hz = 4000.0;
+  c.sample.samples_per_tau = 8;
+  c.sample.skip_samples = 1;
+  const auto band = lock_interval_rate_rad_per_s(c);
+  ASSERT_TRUE(band.has_value());
+  const double half = 0.5 * (band->upper_rad - band->lower_rad);
+  const double adc_zone = c.sample.adc_full_scale_v / std::ldexp(1.0, c.sample.adc_bits) /
+                          (2.0 * c.sample.bias_level_v) / derive(c).sagnac_scale_s;
+  DeadbandOptions o;
+  o.sample_engine = true;
+  const AdaptiveSearchResult r = run_adaptive_search(c, o);
+  EXPECT_NEAR(r.lower_rad_per_s, band->lower_rad, 0.02 * half + adc_zone);
+  EXPECT_NEAR(r.upper_rad_per_s, band->upper_rad, 0.02 * half + adc_zone);
+  const double t_lock = derive(c).tau_s / c.crosstalk.k;
+  EXPECT_NEAR(r.time_constant_s, t_lock, 0.05 * t_lock);
+  EXPECT_LT(r.gyro_time_s, 0.1 * 250.0 * t_lock);
+}
+
 }  // namespace
 }  // namespace foglab

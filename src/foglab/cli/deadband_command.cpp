@@ -143,6 +143,7 @@ int run_adaptive_cli(const GyroConfig& config, const DeadbandOptions& opt, bool 
   j["half_width_deg_per_h"] = dph(half);
   j["center_deg_per_h"] = dph(0.5 * (a.upper_rad_per_s + a.lower_rad_per_s));
   j["half_width_source"] = "adaptive";
+  j["engine"] = opt.sample_engine ? "sample" : "phase";
   j["k_estimate"] = derive(config).tau_s / a.time_constant_s;
   j["gyro_time_s"] = a.gyro_time_s;
   j["linear_sweep_gyro_time_s"] = linear_time;
@@ -202,7 +203,6 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   opt = with_defaults(config, opt);
   if (o.strategy == "adaptive") {
     if (opt.method != DeadbandMethod::kInjected) throw InputError("--strategy adaptive: needs --method injected");
-    if (opt.sample_engine) throw InputError("--strategy adaptive: runs on the phase engine only (--engine phase)");
     return run_adaptive_cli(config, opt, o.common.json);
   }
   const DeadbandResult r = run_deadband(config, opt);

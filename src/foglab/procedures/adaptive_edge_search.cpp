@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <type_traits>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "foglab/loop/sample_engine.hpp"
 
 namespace foglab {
 namespace {
@@ -29,6 +31,8 @@ class HeldRate final : public RateSource {
   std::shared_ptr<const double> level_;
 };
 
+// Either engine: the injector's level drives the adder of the phase engine or the sample engine alike.
+template <class Engine>
 class Search {
  public:
   Search(const GyroConfig& c, const DeadbandOptions& o)
@@ -109,31 +113,35 @@ class Search {
   AdaptiveSearchResult result;
 
  private:
-  PhaseEngineOptions options() {
-    PhaseEngineOptions o;
-    o.injected_rate = std::make_shared<HeldRate>(level_);
-    return o;
+  auto options() {
+    if constexpr (std::is_same_v<Engine, SampleEngine>) {
+      SampleEngineOptions o;
+      o.injected_rate = std::make_shared<HeldRate>(level_);
+      return o;
+    } else {
+      PhaseEngineOptions o;
+      o.injected_rate = std::make_shared<HeldRate>(level_);
+      return o;
+    }
   }
   static constexpr int kTail = 16;
   std::shared_ptr<double> level_;
   double offset_;
-  PhaseEngine engine_;
+  Engine engine_;
   OutputSample last_;
   std::array<double, kTail> tail_{};
   int tail_count_ = 0;
 };
 
-}  // namespace
-
-AdaptiveSearchResult run_adaptive_search(const GyroConfig& c, const DeadbandOptions& options) {
-  const DeadbandOptions o = with_defaults(c, options);
+template <class Engine>
+AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o) {
   const DerivedQuantities d = derive(c);
   const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
   // The search range in input rates; its centre is taken to lie inside the band.
   const double lo_end = std::min(o.from_rad_per_s, o.to_rad_per_s) + offset;
   const double hi_end = std::max(o.from_rad_per_s, o.to_rad_per_s) + offset;
   const double center = 0.5 * (lo_end + hi_end);
-  Search s(c, o);
+  Search<Engine> s(c, o);
 
   // 1. The time constant: settle at the centre, step a fifth of the range up and time the output's decay to 1/e.
   s.dwell(center, 50.0 * s.output_period_s(), false, "start at the centre");
@@ -222,6 +230,13 @@ AdaptiveSearchResult run_adaptive_search(const GyroConfig& c, const DeadbandOpti
 
   r.gyro_time_s = s.time_s();
   return r;
+}
+
+}  // namespace
+
+AdaptiveSearchResult run_adaptive_search(const GyroConfig& c, const DeadbandOptions& options) {
+  const DeadbandOptions o = with_defaults(c, options);
+  return o.sample_engine ? search_edges<SampleEngine>(c, o) : search_edges<PhaseEngine>(c, o);
 }
 
 }  // namespace foglab
