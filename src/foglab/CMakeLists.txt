@@ -1,12 +1,12 @@
 # One library per layer (STYLE.md point 7); the CLI on top.
 foglab_add_layer(core SOURCES core/error.cpp core/quantity.cpp DEPS Boost::headers)
-foglab_add_layer(config SOURCES config/load_config.cpp config/crosstalk_table_csv.cpp config/derived.cpp
+foglab_add_layer(config SOURCES config/load_config.cpp config/crosstalk_table_csv.cpp config/derived.cpp config/board_config.cpp
                  DEPS foglab::core tomlplusplus::tomlplusplus)
 foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp plant/detector_noise.cpp
                  DEPS foglab::config)
 foglab_add_layer(stimulus SOURCES stimulus/rate_profile.cpp DEPS foglab::core)
 foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp loop/sample_engine.cpp
-                 loop/characterize.cpp
+                 loop/characterize.cpp loop/drive_block.cpp loop/board_engine.cpp
                  DEPS foglab::plant foglab::stimulus)
 foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/line_source.cpp io/log_reader.cpp io/delimited_log_reader.cpp io/json_lines_log_reader.cpp

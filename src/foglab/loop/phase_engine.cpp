@@ -6,6 +6,7 @@
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/loop/drive_block.hpp"
 #include "foglab/plant/earth_rate.hpp"
 
 namespace foglab {
@@ -18,15 +19,6 @@ PhaseEngine::Ramp make_ramp(const GyroConfig& c) {
     case RampReset::kBipolar: break;
   }
   return RampAccumulator<RampReset::kBipolar>({c.loop.ramp_bits});
-}
-
-// The engine's registers hold |phi_s| up to 16 pi per transit time (the closed loop itself is unambiguous only
-// below pi); beyond that the input is no rate a gyro can see.
-void check_phase(double phi_s_rad) {
-  if (!(std::abs(phi_s_rad) <= 16.0 * kPi)) {
-    throw InputError("the input rate's Sagnac phase (" + std::to_string(phi_s_rad) +
-                     " rad per transit time) is beyond the phase engine's range of 16 pi");
-  }
 }
 
 }  // namespace
@@ -50,12 +42,9 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
     throw InputError(located_message(config.source_file, 0, "crosstalk.model",
                                      "\"circuit\" crosstalk emerges in the sample engine only (--engine sample)"));
   }
-  if (options.include_earth_rate) {
-    earth_rate_rad_per_s_ = earth_rate_input_rad_per_s(config.site.latitude_deg, config.mount.axis_azimuth_deg,
-                                                       config.mount.axis_elevation_deg);
-  }
-  const double arw_rad_per_sqrt_s = deg_per_sqrt_h_to_rad_per_sqrt_s(config.noise.arw_deg_per_sqrt_h);
-  noise_sigma_units_ = arw_rad_per_sqrt_s * derived_.sagnac_scale_s / std::sqrt(derived_.tau_s) * kUnitsPerRad;
+  const DriveInput in = drive_input(config, derived_, options.include_earth_rate);
+  earth_rate_rad_per_s_ = in.earth_rate_rad_per_s;
+  noise_sigma_units_ = in.noise_sigma_units;
   std::visit([&](auto& r) { dac_.reset(r.code()); }, ramp_);
   if (injected_) {
     const double g = (1.0 + config.injector.gain_error) * (1.0 + config.injector.adder_mismatch);
@@ -151,29 +140,16 @@ void PhaseEngine::run(std::int64_t steps) {
     const bool affine = noise_sigma_units_ == 0.0 && source_->affine(time_s(), derived_.tau_s, rate0, slope);
     if (affine) {
       rate0 += earth_rate_rad_per_s_;
-      check_phase(rate0 * derived_.sagnac_scale_s);
-      check_phase((rate0 + slope * dn) * derived_.sagnac_scale_s);
+      check_sagnac_phase(rate0 * derived_.sagnac_scale_s);
+      check_sagnac_phase((rate0 + slope * dn) * derived_.sagnac_scale_s);
       affine_base_units_ = std::llrint(rate0 * ks_units);
       affine_slope_q_ = std::llrint(slope * ks_units * 0x1.0p32);
       period_.sum_input_rad_per_s += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
     } else {
-      std::span<double> rates(rate_buffer_.data(), un);
-      source_->sample(time_s(), derived_.tau_s, rates);
-      double input_sum = 0.0;
-      double max_abs = 0.0;
-      for (std::size_t i = 0; i < un; ++i) {
-        const double omega = rates[i] + earth_rate_rad_per_s_;
-        input_sum += omega;
-        max_abs = std::max(max_abs, std::abs(omega));
-        drive_buffer_[i] = std::llrint(omega * ks_units);
-      }
-      check_phase(max_abs * derived_.sagnac_scale_s);
-      if (noise_sigma_units_ > 0.0) {
-        std::span<double> w(noise_buffer_.data(), un);
-        noise_.fill(w, noise_sigma_units_);
-        for (std::size_t i = 0; i < un; ++i) drive_buffer_[i] += std::llrint(w[i]);
-      }
-      period_.sum_input_rad_per_s += input_sum;
+      const DriveInput in{derived_.tau_s, derived_.sagnac_scale_s, earth_rate_rad_per_s_, noise_sigma_units_};
+      period_.sum_input_rad_per_s +=
+          fill_drive_block(*source_, in, time_s(), noise_, std::span<double>(rate_buffer_.data(), un),
+                           std::span<double>(noise_buffer_.data(), un), std::span<std::int64_t>(drive_buffer_.data(), un));
     }
     if (injected_) {
       double omega = 0.0;

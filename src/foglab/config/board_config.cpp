@@ -1,0 +1,197 @@
+#include "foglab/config/board_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "foglab/config/load_config.hpp"
+#include "foglab/core/error.hpp"
+
+namespace foglab {
+namespace {
+
+constexpr double kMaxCrossK = 0.05;  // the single-axis bound on k, for every term
+
+long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
+
+Matrix3 read_matrix(const toml::node& node, const std::string& file) {
+  const std::string key = "crosstalk.matrix_k";
+  const toml::array* rows = node.as_array();
+  if (rows == nullptr || rows->size() != kBoardAxes) {
+    throw InputError(located_message(file, line_of(node), key, "expected a 3x3 array (three rows of three numbers)"));
+  }
+  Matrix3 m{};
+  for (int i = 0; i < kBoardAxes; ++i) {
+    const toml::node& row_node = *rows->get(static_cast<std::size_t>(i));
+    const toml::array* row = row_node.as_array();
+    if (row == nullptr || row->size() != kBoardAxes) {
+      throw InputError(located_message(file, line_of(row_node), key,
+                                       "row " + std::to_string(i) + ": expected three numbers"));
+    }
+    for (int j = 0; j < kBoardAxes; ++j) {
+      const toml::node& x = *row->get(static_cast<std::size_t>(j));
+      const std::string where = key + "[" + std::to_string(i) + "][" + std::to_string(j) + "]";
+      double v = 0.0;
+      if (x.is_integer()) v = static_cast<double>(**x.as_integer());
+      else if (x.is_floating_point()) v = **x.as_floating_point();
+      else throw InputError(located_message(file, line_of(x), where, "expected a number"));
+      if (!std::isfinite(v)) throw InputError(located_message(file, line_of(x), where, "must be finite"));
+      const double lo = i == j ? 0.0 : -kMaxCrossK;
+      if (!(v >= lo && v <= kMaxCrossK)) {
+        std::ostringstream os;
+        os << "value " << v << " is out of range [" << lo << ", " << kMaxCrossK << "]";
+        throw InputError(located_message(file, line_of(x), where, os.str()));
+      }
+      m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = v;
+    }
+  }
+  return m;
+}
+
+// The axis file's self term against the diagonal (see the header).
+void reconcile_self_term(GyroConfig& axis, double& k_ii, const std::string& file, long line, int i) {
+  const std::string key = "crosstalk.matrix_k[" + std::to_string(i) + "][" + std::to_string(i) + "]";
+  const std::string who = "axis " + std::to_string(i) + " (" + axis.source_file + ")";
+  CrosstalkParams& xt = axis.crosstalk;
+  switch (xt.model) {
+    case CrosstalkModel::kNone:
+      if (k_ii > 0.0) {
+        xt.model = CrosstalkModel::kLinear;
+        xt.k = k_ii;
+      }
+      return;
+    case CrosstalkModel::kLinear:
+      if (std::abs(k_ii - xt.k) > 1e-9 * std::max(std::abs(xt.k), std::abs(k_ii))) {
+        std::ostringstream os;
+        os << "the self term " << k_ii << " contradicts " << who << ", whose [crosstalk] k is " << xt.k
+           << " (give the same value, or model = \"none\" in the axis file)";
+        throw InputError(located_message(file, line, key, os.str()));
+      }
+      return;
+    case CrosstalkModel::kSine:
+    case CrosstalkModel::kTable:
+      if (k_ii != 0.0) {
+        throw InputError(located_message(file, line, key,
+                                         "must be 0: the self term of " + who + " is its own \"" +
+                                             std::string(enum_to_name(xt.model)) + "\" model"));
+      }
+      return;
+    case CrosstalkModel::kCircuit:
+      throw InputError(located_message(file, line, key,
+                                       who + " has \"circuit\" crosstalk, which the board's phase engine cannot run"));
+  }
+}
+
+}  // namespace
+
+BoardConfig parse_board_config(std::string_view toml_text, const std::string& file, const std::string& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(located_message(file, static_cast<long>(e.source().begin.line), "", std::string(e.description())));
+  }
+  BoardConfig b;
+  b.source_file = file;
+  for (const auto& [key, node] : root) {
+    const std::string k(key.str());
+    if (k != "name" && k != "axes" && k != "crosstalk") {
+      throw InputError(located_message(file, line_of(node), k, "unknown section or key"));
+    }
+  }
+  if (const toml::node* name = root.get("name")) {
+    if (!name->is_string()) throw InputError(located_message(file, line_of(*name), "name", "expected a string"));
+    b.name = **name->as_string();
+  }
+
+  const toml::node* axes = root.get("axes");
+  if (axes == nullptr) throw InputError(located_message(file, 0, "axes", "required key is missing"));
+  const toml::array* list = axes->as_array();
+  if (list == nullptr || list->size() != kBoardAxes) {
+    throw InputError(located_message(file, line_of(*axes), "axes", "expected three gyro config paths"));
+  }
+  for (int i = 0; i < kBoardAxes; ++i) {
+    const toml::node& p = *list->get(static_cast<std::size_t>(i));
+    const std::string key = "axes[" + std::to_string(i) + "]";
+    if (!p.is_string()) throw InputError(located_message(file, line_of(p), key, "expected a string"));
+    std::filesystem::path path(**p.as_string());
+    if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+    const std::string resolved = path.lexically_normal().string();
+    if (!std::filesystem::is_regular_file(resolved)) {
+      throw InputError(located_message(file, line_of(p), key, "cannot open the axis config " + resolved));
+    }
+    b.axis_paths[static_cast<std::size_t>(i)] = resolved;
+    b.axes[static_cast<std::size_t>(i)] = load_gyro_config(resolved);  // its errors name the axis file
+  }
+
+  const toml::node* xt_node = root.get("crosstalk");
+  if (xt_node == nullptr) throw InputError(located_message(file, 0, "crosstalk", "required section is missing"));
+  const toml::table* xt = xt_node->as_table();
+  if (xt == nullptr) throw InputError(located_message(file, line_of(*xt_node), "crosstalk", "expected a table"));
+  for (const auto& [key, node] : *xt) {
+    const std::string k(key.str());
+    if (k != "matrix_k" && k != "source") {
+      throw InputError(located_message(file, line_of(node), "crosstalk." + k, "unknown key"));
+    }
+  }
+  const toml::node* mk = xt->get("matrix_k");
+  if (mk == nullptr) throw InputError(located_message(file, line_of(*xt_node), "crosstalk.matrix_k", "required key is missing"));
+  b.matrix_k = read_matrix(*mk, file);
+
+  // The crosstalk source: the board's, which every axis file must agree with.
+  b.source = b.axes[0].crosstalk.source;
+  long source_line = line_of(*xt_node);
+  if (const toml::node* s = xt->get("source")) {
+    source_line = line_of(*s);
+    const std::string text = s->is_string() ? std::string(**s->as_string()) : "";
+    bool found = false;
+    for (const auto& [n, v] : kCrosstalkSourceNames) {
+      if (n == text) {
+        b.source = v;
+        found = true;
+      }
+    }
+    if (!found) {
+      throw InputError(located_message(file, source_line, "crosstalk.source", "expected \"feedback\" or \"drive\""));
+    }
+  }
+
+  const int bits = b.axes[0].loop.ramp_bits;
+  for (int i = 0; i < kBoardAxes; ++i) {
+    GyroConfig& a = b.axes[static_cast<std::size_t>(i)];
+    const std::string who = "axis " + std::to_string(i) + " (" + a.source_file + ")";
+    if (a.loop.ramp_bits != bits) {
+      throw InputError(located_message(file, line_of(*axes), "axes",
+                                       who + " has ramp_bits " + std::to_string(a.loop.ramp_bits) + ", axis 0 has " +
+                                           std::to_string(bits) + ": one board has one DAC type"));
+    }
+    if (a.crosstalk.source != b.source) {
+      throw InputError(located_message(file, source_line, "crosstalk.source",
+                                       who + " says source = \"" + std::string(enum_to_name(a.crosstalk.source)) +
+                                           "\", the board \"" + std::string(enum_to_name(b.source)) + "\""));
+    }
+    if (a.injector.crosstalk_k != 0.0) {
+      throw InputError(located_message(file, line_of(*axes), "axes",
+                                       who + " sets [injector] crosstalk_k: on the board the injecting DAC's "
+                                             "crosstalk is matrix_k's term"));
+    }
+    auto& k_ii = b.matrix_k[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)];
+    reconcile_self_term(a, k_ii, file, line_of(*mk), i);
+  }
+  return b;
+}
+
+BoardConfig load_board_config(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the board file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string base = std::filesystem::path(path).parent_path().string();
+  if (base.empty()) base = ".";
+  return parse_board_config(text.str(), path, base);
+}
+
+}  // namespace foglab

@@ -1,0 +1,211 @@
+#include "foglab/loop/board_engine.hpp"
+
+#include <cmath>
+#include <limits>
+#include <span>
+#include <string>
+
+#include "foglab/core/error.hpp"
+
+namespace foglab {
+
+std::size_t BoardEngine::idx(int axis) {
+  if (axis < 0 || axis >= kBoardAxes) throw InputError("axis " + std::to_string(axis) + ": must be 0, 1 or 2");
+  return static_cast<std::size_t>(axis);
+}
+
+BoardEngine::Axis::Axis(const GyroConfig& c)
+    : derived(derive(c)),
+      noise(static_cast<std::uint64_t>(c.noise.seed), /*stream_id=*/1),
+      ramp(make_ramp_accumulator(c.loop.ramp_reset, c.loop.ramp_bits)),
+      dac({c.loop.ramp_bits}),
+      integrator({c.loop.gain}),
+      lsb_units(std::int64_t{1} << (kPhaseBits - c.loop.ramp_bits)),
+      rate(kBlock, 0.0),
+      noise_scratch(kBlock, 0.0),
+      drive(kBlock, 0) {
+  dac.reset(0);
+}
+
+BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBoardAxes> applied,
+                         BoardEngineOptions options)
+    :       open_loop_(options.open_loop),
+      drive_crosstalk_(board.source == CrosstalkSource::kDrive) {
+  if (options.injection) {
+    const BoardInjection& inj = *options.injection;
+    idx(inj.target);
+    idx(inj.source);
+    if (inj.target == inj.source) throw InputError("the injecting axis must differ from the axis under test");
+    FOGLAB_CHECK(inj.injected_rate != nullptr, "an injection needs its rate profile");
+    if (open_loop_) throw InputError("the injection procedure needs the loops closed");
+    target_ = inj.target;
+    source_axis_ = inj.source;
+    injected_ = inj.injected_rate;
+  }
+  for (const GyroConfig& c : board.axes) axes_.emplace_back(c);
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    const GyroConfig& c = board.axes[i];
+    Axis& a = axes_[i];
+    FOGLAB_CHECK(applied[i] != nullptr, "every axis needs a rate source");
+    if (c.crosstalk.model == CrosstalkModel::kCircuit) {
+      throw InputError(located_message(c.source_file, 0, "crosstalk.model",
+                                       "\"circuit\" crosstalk emerges in the sample engine only"));
+    }
+    a.drive_input = drive_input(c, a.derived, options.include_earth_rate);
+    a.tau_ps = std::llround(a.derived.tau_s * 1e12);
+    FOGLAB_CHECK(a.tau_ps > 0, "tau below a picosecond");
+    a.source = applied[i];
+    const bool extend = drive_crosstalk_ && static_cast<int>(i) == target_;
+    a.self = std::make_shared<const CrosstalkCodeTable>(c, extend);
+    for (std::size_t j = 0; j < axes_.size(); ++j) {
+      a.cross_q[j] = j == i ? 0 : std::llrint(board.matrix_k[i][j] * 0x1.0p32);
+    }
+  }
+  if (target_ >= 0) {
+    const GyroConfig& c = board.axes[static_cast<std::size_t>(target_)];
+    const double g = (1.0 + c.injector.gain_error) * (1.0 + c.injector.adder_mismatch);
+    injector_dac_ = InjectorDac(c.loop.ramp_bits);
+    injector_lsb_units_ = std::llrint(g * static_cast<double>(axes_[static_cast<std::size_t>(target_)].lsb_units));
+    axes_[static_cast<std::size_t>(source_axis_)].ticks = false;
+  }
+}
+
+double BoardEngine::ramp_phase_rad(int axis) const {
+  return std::visit([](const auto& r) { return r.phase_rad(); }, axes_[idx(axis)].ramp);
+}
+
+double BoardEngine::unwrapped_ramp_rad(int axis) const {
+  const Axis& a = axes_[idx(axis)];
+  const std::int64_t r = std::visit([](const auto& x) { return x.ramp; }, a.ramp);
+  return units_to_phase(static_cast<int128>(r) + static_cast<int128>(a.net_resets) * kTwoPiUnits);
+}
+
+void BoardEngine::hold_code(int axis, std::int64_t code) {
+  Axis& a = axes_[idx(axis)];
+  if (!open_loop_) throw InputError("hold_code: only in the open-loop mode");
+  const auto [offset, count] =
+      std::visit([](const auto& r) { return std::pair{r.code_offset(), r.code_count()}; }, a.ramp);
+  if (code < -offset || code >= count - offset) {
+    throw InputError("axis " + std::to_string(axis) + ": DAC code " + std::to_string(code) + " is out of its range");
+  }
+  a.held_code = code;
+  a.dac.reset(code);
+  a.visible_units = code * a.lsb_units;
+}
+
+void BoardEngine::clear_error_sums() {
+  for (Axis& a : axes_) {
+    a.error_sum = 0;
+    a.error_count = 0;
+  }
+}
+
+double BoardEngine::mean_error_rad(int axis) const {
+  const Axis& a = axes_[idx(axis)];
+  if (a.error_count == 0) throw InputError("no open-loop samples of axis " + std::to_string(axis) + " yet");
+  return units_to_phase(a.error_sum) / static_cast<double>(a.error_count);
+}
+
+std::int64_t BoardEngine::demodulate(std::size_t i) {
+  Axis& a = axes_[i];
+  const auto k = static_cast<std::size_t>(a.step % kBlock);
+  if (k == 0) {
+    // A new block of the axis's own transit times, as the phase engine's: drive, noise and the injector's rate word.
+    fill_drive_block(*a.source, a.drive_input, static_cast<double>(a.step) * a.derived.tau_s, a.noise, a.rate,
+                     a.noise_scratch, a.drive);
+    if (static_cast<int>(i) == target_) {
+      double omega = 0.0;
+      const double centre_s = (static_cast<double>(a.step) + 0.5 * static_cast<double>(kBlock)) * a.derived.tau_s;
+      injected_->sample(centre_s, 0.0, std::span<double>(&omega, 1));
+      injector_.set_rate_word(injector_rate_word(omega / a.derived.lsb_rate_rad_per_s));
+    }
+  }
+  const std::int64_t code = open_loop_ ? a.held_code : std::visit([](const auto& r) { return r.code(); }, a.ramp);
+  std::int64_t d = a.dac.step(code) + a.drive[k];
+  std::int64_t xt_code = code;
+  if (static_cast<int>(i) == target_) {
+    // The staircase of this tau: J_n, its step through the adder seen modulo 2 pi.
+    const std::int64_t st = injector_.step();
+    a.period.injected_steps += st;
+    injector_code_ = static_cast<std::int64_t>(injector_dac_.step(st));
+    const std::int64_t phase = injector_code_ * injector_lsb_units_;
+    d += ((phase - injector_phase_units_ + kPiUnits) & (kTwoPiUnits - 1)) - kPiUnits;
+    injector_phase_units_ = phase;
+    Axis& src = axes_[static_cast<std::size_t>(source_axis_)];
+    if (drive_crosstalk_) {
+      xt_code += injector_code_;
+      a.visible_units = xt_code * a.lsb_units;
+      src.visible_units = 0;
+    } else {
+      src.visible_units = injector_code_ * src.lsb_units;
+    }
+  }
+  if (a.self->active) d += a.self->units[static_cast<std::size_t>(xt_code + a.self->offset)];
+  for (std::size_t j = 0; j < axes_.size(); ++j) {
+    if (a.cross_q[j] != 0) d += static_cast<std::int64_t>((static_cast<int128>(axes_[j].visible_units) * a.cross_q[j]) >> 32);
+  }
+  return d;
+}
+
+void BoardEngine::update(std::size_t i, std::int64_t d) {
+  Axis& a = axes_[i];
+  const auto k = static_cast<std::size_t>(a.step % kBlock);
+  ++a.step;
+  if (open_loop_) {
+    a.error_sum += d;
+    ++a.error_count;
+    return;
+  }
+  const std::int64_t s = a.integrator.step(d);
+  const auto [jump, code] = std::visit(
+      [s](auto& r) {
+        const std::int64_t j = r.step(s);
+        return std::pair{j, r.code()};
+      },
+      a.ramp);
+  a.net_resets += jump;
+  a.total_resets += (jump != 0);
+  a.period.sum_s += s;
+  a.period.steps += 1;
+  a.period.sum_input_rad_per_s += a.rate[k];
+  a.period.resets += (jump != 0);
+  a.period.net_resets += jump;
+  a.visible_units = (code + (drive_crosstalk_ && static_cast<int>(i) == target_ ? injector_code_ : 0)) * a.lsb_units;
+}
+
+void BoardEngine::run_until(std::size_t axis, std::int64_t target_step) {
+  std::array<std::size_t, kBoardAxes> due{};
+  std::array<std::int64_t, kBoardAxes> d{};
+  while (axes_[axis].step < target_step) {
+    std::int64_t t = std::numeric_limits<std::int64_t>::max();
+    for (const Axis& a : axes_) {
+      if (a.ticks) t = std::min(t, a.step * a.tau_ps);
+    }
+    FOGLAB_CHECK(t < std::numeric_limits<std::int64_t>::max() / 2, "board time beyond the picosecond clock's range");
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < axes_.size(); ++i) {
+      if (axes_[i].ticks && axes_[i].step * axes_[i].tau_ps == t) due[n++] = i;
+    }
+    // Every axis due now reads the DACs as they are, then all of them update (simultaneous instants).
+    for (std::size_t m = 0; m < n; ++m) d[m] = demodulate(due[m]);
+    for (std::size_t m = 0; m < n; ++m) update(due[m], d[m]);
+    now_ps_ = t;
+  }
+}
+
+void BoardEngine::advance(int axis, std::int64_t steps) {
+  if (steps < 0) throw InputError("advance: negative step count");
+  const std::size_t i = idx(axis);
+  if (!axes_[i].ticks) throw InputError("axis " + std::to_string(axis) + " is the injector: its loop does not run");
+  run_until(i, axes_[i].step + steps);
+}
+
+OutputSample BoardEngine::next_output(int axis) {
+  const std::size_t i = idx(axis);
+  Axis& a = axes_[i];
+  if (!a.ticks) throw InputError("axis " + std::to_string(axis) + " is the injector: it has no output");
+  run_until(i, a.step + a.period.remaining(a.derived.steps_per_output));
+  return a.period.take(a.step, a.derived, ramp_phase_rad(axis));
+}
+
+}  // namespace foglab

@@ -1,0 +1,38 @@
+// The input side of a phase-domain loop for one block of transit times, shared by the phase engine and the board
+// engine: the drive each step adds to the demodulated error,
+//   drive_i = round((Omega(t0 + i tau) + Omega_earth) K_s 2^48 / 2 pi) + round(w_i),   w_i ~ N(0, sigma^2)
+// (register units; sigma = N K_s / sqrt(tau) in register units for an ARW N), and the input rates themselves
+// (rate_i = Omega(t0 + i tau) + Omega_earth, rad/s). The noise stream advances by one draw per step.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "foglab/config/derived.hpp"
+#include "foglab/config/gyro_config.hpp"
+#include "foglab/core/rng.hpp"
+#include "foglab/stimulus/rate_source.hpp"
+
+namespace foglab {
+
+// Throws InputError when |phi_s| exceeds the engines' range of 16 pi per transit time (the registers hold
+// |s| < 2^52; the closed loop itself is unambiguous only below pi).
+void check_sagnac_phase(double phi_s_rad);
+
+struct DriveInput {
+  double tau_s = 0.0;
+  double sagnac_scale_s = 0.0;
+  double earth_rate_rad_per_s = 0.0;
+  double noise_sigma_units = 0.0;
+};
+
+// The gyro's drive parameters: its tau and K_s, the earth-rate component of [site]/[mount] (when included) and the
+// white-noise sigma of [noise] in register units per transit time.
+DriveInput drive_input(const GyroConfig& config, const DerivedQuantities& derived, bool include_earth_rate);
+
+// Fills rate[i] and drive[i] for the block starting at t0 (both spans of the block's length; noise_scratch too);
+// returns the sum of the input rates over the block.
+double fill_drive_block(const RateSource& source, const DriveInput& in, double t0_s, GaussianStream& noise,
+                        std::span<double> rate, std::span<double> noise_scratch, std::span<std::int64_t> drive);
+
+}  // namespace foglab
