@@ -129,8 +129,8 @@ TEST(BoardEngine, OpenLoopErrorIsTheHeldDacThroughTheMatrix) {
     for (std::size_t j = 0; j < 3; ++j) {
       const double r = static_cast<double>(codes[j]) * lsb;
       expected += k[i][j] * r;
-      // A cross term's k is held as round(k 2^32): off by at most 2^-33, times |R_j|.
-      if (j != i) tolerance += std::abs(r) * 0x1.0p-33;
+      // A cross term's k is held as round(k 2^48): off by at most 2^-49, times |R_j|.
+      if (j != i) tolerance += std::abs(r) * 0x1.0p-49;
     }
     EXPECT_NEAR(e.mean_error_rad(static_cast<int>(i)), expected, tolerance) << i;
     EXPECT_GT(e.error_samples(static_cast<int>(i)), 0);

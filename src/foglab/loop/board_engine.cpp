@@ -58,7 +58,7 @@ BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBo
     const bool extend = drive_crosstalk_ && static_cast<int>(i) == target_;
     a.self = std::make_shared<const CrosstalkCodeTable>(c, extend);
     for (std::size_t j = 0; j < axes_.size(); ++j) {
-      a.cross_q[j] = j == i ? 0 : std::llrint(board.matrix_k[i][j] * 0x1.0p32);
+      a.cross_q[j] = j == i ? 0 : std::llrint(board.matrix_k[i][j] * 0x1.0p48);
     }
   }
   if (target_ >= 0) {
@@ -142,7 +142,7 @@ std::int64_t BoardEngine::demodulate(std::size_t i) {
   }
   if (a.self->active) d += a.self->units[static_cast<std::size_t>(xt_code + a.self->offset)];
   for (std::size_t j = 0; j < axes_.size(); ++j) {
-    if (a.cross_q[j] != 0) d += static_cast<std::int64_t>((static_cast<int128>(axes_[j].visible_units) * a.cross_q[j]) >> 32);
+    if (a.cross_q[j] != 0) d += static_cast<std::int64_t>((static_cast<int128>(axes_[j].visible_units) * a.cross_q[j]) >> 48);
   }
   return d;
 }

@@ -3,7 +3,7 @@
 //   d_i,n = phi_s,i(t) + Delta_i,n + e_ii(c_i,n LSB) + sum_{j != i} k_ij R_j(t) + w_i,n      at t = n tau_i
 // e_ii the axis's own (self) crosstalk model, evaluated per DAC code exactly as the phase engine does, and R_j(t)
 // axis j's DAC output phase c_j LSB as it is at axis i's demodulation instant t: a zero-order hold between axis j's
-// updates (the cross term in register units: floor(R_j k_ij,q / 2^32), k_ij,q = round(k_ij 2^32)).
+// updates (the cross term in register units: floor(R_j k_ij,q / 2^48), k_ij,q = round(k_ij 2^48)).
 //
 // Clocks. Time is an integer number of picoseconds, tau_i,ps = round(tau_i / 1 ps); axis i's n-th demodulation is at
 // n tau_i,ps. The event loop takes the earliest pending instant; every axis due then demodulates first (reading the
@@ -98,7 +98,7 @@ class BoardEngine {
     DacStep dac;
     RateIntegrator integrator;
     std::shared_ptr<const CrosstalkCodeTable> self;
-    std::array<std::int64_t, kBoardAxes> cross_q{};  // round(k_ij 2^32), 0 on the diagonal
+    std::array<std::int64_t, kBoardAxes> cross_q{};  // round(k_ij 2^48), 0 on the diagonal
     std::int64_t lsb_units = 0;
     std::int64_t held_code = 0;      // open loop
     std::int64_t visible_units = 0;  // the phase the other axes' detection sees (ZOH)
