@@ -109,33 +109,8 @@ InterAxisResult run_inter_axis(const BoardConfig& b, int target, int injector, c
   if (!(duration > 0.0) || duration > 1e6) throw InputError("the sweep must last between 0 and 1e6 s");
   BoardEngine e(b, at_rest(), {.include_earth_rate = true, .injection = BoardInjection{target, injector, sweep}});
 
-  // Block means of the target's input (true + nominal injected) and output, as the single-axis procedure keeps.
-  const double period = e.derived(target).output_period_s;
-  const auto outputs = static_cast<std::int64_t>(std::floor(duration / period));
-  if (outputs < 16) throw InputError("the sweep is shorter than 16 output samples; slow it down");
-  const double block = o.block_s > 0.0 ? o.block_s : std::max(period, duration / 3000.0);
-  const auto per_block = std::max<std::int64_t>(1, std::llround(block / period));
-  SweepRecord rec;
-  rec.block_s = static_cast<double>(per_block) * period;
-  double sum_in = 0.0;
-  double sum_out = 0.0;
-  double sum_third = 0.0;
-  std::int64_t sum_resets = 0;
-  for (std::int64_t i = 0; i < outputs; ++i) {
-    const OutputSample s = e.next_output(target);
-    sum_in += s.input_rad_per_s + s.injected_rad_per_s;
-    sum_out += s.rate_rad_per_s;
-    sum_resets += s.resets;
-    sum_third += e.dac_phase_rad(static_cast<int>(third));
-    if ((i + 1) % per_block == 0) {
-      rec.time_s.push_back((static_cast<double>(i + 1) - 0.5 * static_cast<double>(per_block)) * period);
-      rec.input_rad_per_s.push_back(sum_in / static_cast<double>(per_block));
-      rec.output_rad_per_s.push_back(sum_out / static_cast<double>(per_block));
-      rec.resets.push_back(sum_resets);
-      sum_in = sum_out = 0.0;
-      sum_resets = 0;
-    }
-  }
+  BoardAxisView view(e, target, static_cast<int>(third));
+  SweepRecord rec = record_sweep(view, duration, o);
   InterAxisResult r;
   r.target = target;
   r.injector = injector;
@@ -149,7 +124,7 @@ InterAxisResult run_inter_axis(const BoardConfig& b, int target, int injector, c
   const double k_tj = b.matrix_k[t][inj];
   r.shift_lo_rad_per_s = std::min(0.0, -kTwoPi * k_tj) / ks;
   r.shift_hi_rad_per_s = std::max(0.0, -kTwoPi * k_tj) / ks;
-  r.third_axis_shift_rad_per_s = -b.matrix_k[t][third] * sum_third / static_cast<double>(outputs) / ks;
+  r.third_axis_shift_rad_per_s = -b.matrix_k[t][third] * view.watched_mean_dac_rad() / ks;
   return r;
 }
 

@@ -26,10 +26,33 @@
 #include <vector>
 
 #include "foglab/config/board_config.hpp"
+#include "foglab/loop/board_engine.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
 
 namespace foglab {
+
+// One axis of a running board as an engine of its own, for the sweep recorder (record_sweep); it keeps the mean
+// DAC phase of a watched axis over the outputs it took.
+class BoardAxisView {
+ public:
+  BoardAxisView(BoardEngine& engine, int axis, int watched) : engine_(engine), axis_(axis), watched_(watched) {}
+  const DerivedQuantities& derived() const { return engine_.derived(axis_); }
+  OutputSample next_output() {
+    const OutputSample s = engine_.next_output(axis_);
+    watched_sum_rad_ += engine_.dac_phase_rad(watched_);
+    ++outputs_;
+    return s;
+  }
+  double watched_mean_dac_rad() const { return outputs_ > 0 ? watched_sum_rad_ / static_cast<double>(outputs_) : 0.0; }
+
+ private:
+  BoardEngine& engine_;
+  int axis_;
+  int watched_;
+  double watched_sum_rad_ = 0.0;
+  std::int64_t outputs_ = 0;
+};
 
 struct BoardCharacterizeOptions {
   int levels = 9;

@@ -11,6 +11,7 @@
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/sample_engine.hpp"
+#include "foglab/procedures/board_procedure.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "foglab/stimulus/turntable.hpp"
 
@@ -147,6 +148,8 @@ SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions&
   if (trace) trace->close();
   return rec;
 }
+
+template SweepRecord record_sweep<BoardAxisView>(BoardAxisView&, double, const DeadbandOptions&);
 
 DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   const DerivedQuantities d = derive(c);

@@ -66,6 +66,12 @@ DeadbandOptions with_defaults(const GyroConfig& config, DeadbandOptions options)
 
 DeadbandResult run_deadband(const GyroConfig& config, const DeadbandOptions& options);
 
+// Runs `engine` (anything with derived() and next_output(), e.g. PhaseEngine) over `duration` seconds and keeps
+// block means of input (true + nominal injected) and output, with a trace at o.trace_path if set. Instantiated in
+// the .cpp for the phase, sample and board-axis engines.
+template <class Engine>
+SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions& o);
+
 // Steps 1 and 2 on a record already taken (also for the analysis of logs).
 DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method);
 
