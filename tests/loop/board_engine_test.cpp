@@ -11,6 +11,7 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "foglab/stimulus/rate_profile.hpp"
 #include "../support/test_gyro.hpp"
 
 namespace foglab {
@@ -56,6 +57,34 @@ TEST(BoardEngine, UncoupledAxesAreThePhaseEngineBitForBit) {
     EXPECT_EQ(board.unwrapped_ramp_rad(axis), single.unwrapped_ramp_rad());
     EXPECT_EQ(board.rate_register_rad(axis), single.rate_register_rad());
     EXPECT_EQ(board.steps(axis), single.steps());
+  }
+}
+
+// The paper's procedure with the injecting DAC's terms at 0 is the single-axis self-test: the target is the phase
+// engine with its injector (PHYSICS.md section 8) bit for bit, with crosstalk from the feedback DAC and from the
+// summed drive (the self term at c + J), whatever the other axes do.
+TEST(BoardEngine, InjectionWithoutCrossTermsIsThePhaseEngineWithItsInjector) {
+  Matrix3 k{{{1e-4, 0.0, 0.0}, {3e-5, 2e-4, 1e-5}, {2e-5, -1e-5, 5e-5}}};
+  for (const CrosstalkSource source : {CrosstalkSource::kFeedback, CrosstalkSource::kDrive}) {
+    BoardConfig b = make_board(k, {2200.0, 1000.0, 1500.0});
+    b.source = source;
+    for (auto& a : b.axes) a.crosstalk.source = source;
+    b.axes[0].injector.gain_error = 0.01;  // the adder's gain g through the target's [injector]
+    const double half = kTwoPi * 1e-4 / derive(b.axes[0]).sagnac_scale_s;
+    const auto sweep = std::make_shared<SweepRate>(-2.0 * half, 2.0 * half, 4.0 * half / 3.0);
+    BoardEngine board(b, constant_rates({0.0, 1e-6, -1e-6}),
+                      {.include_earth_rate = false, .injection = BoardInjection{0, 1, sweep}});
+    PhaseEngine single(b.axes[0], std::make_shared<ConstantRate>(0.0),
+                       {.include_earth_rate = false, .injected_rate = sweep});
+    // Whole blocks of 2048 transit times: the phase engine sets the injector's rate word once per block it runs.
+    for (int n = 0; n < 150; ++n) {
+      board.advance(0, 2048);
+      single.advance(2048);
+      ASSERT_EQ(board.unwrapped_ramp_rad(0), single.unwrapped_ramp_rad()) << n;
+      ASSERT_EQ(board.rate_register_rad(0), single.rate_register_rad()) << n;
+      ASSERT_EQ(board.total_resets(0), single.total_resets()) << n;
+    }
+    EXPECT_GT(board.total_resets(0), 0);  // the sweep left the band: the comparison covered lock and resets
   }
 }
 
