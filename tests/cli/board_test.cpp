@@ -91,6 +91,13 @@ TEST_F(BoardCli, PapersProcedureReportsTheTargetsBandAndTheShiftRange) {
   // The band is the self term's to within pi k_01 / K_s = 0.91 deg/h (procedures/board_procedure.hpp), plus 1%.
   EXPECT_NEAR(x["half_width_deg_per_h"].get<double>(), 5.81, 0.91 + 0.06);
   EXPECT_NEAR(x["shift_range_theory_deg_per_h"][0].get<double>(), -1.82, 0.01);
+  // Each edge within its closed-form range, to the fit's 1% of the half-width.
+  for (const char* edge : {"lower", "upper"}) {
+    const double e = x[std::string(edge) + "_deg_per_h"].get<double>();
+    const auto& range = x[std::string(edge) + "_edge_theory_range_deg_per_h"];
+    EXPECT_GE(e, range[0].get<double>() - 0.06) << edge;
+    EXPECT_LE(e, range[1].get<double>() + 0.06) << edge;
+  }
   const auto& band = j["axes"][0]["dead_band_measured_deg_per_h"];
   ASSERT_TRUE(band.is_array());
   EXPECT_LT(band[0].get<double>(), 0.0);
@@ -119,6 +126,8 @@ TEST_F(BoardCli, BadInputIsExitTwoWithOneLine) {
   expect_bad_input("board " + board + " --procedure open-loop --levels 1 --json", "--levels");
   expect_bad_input("board " + board + " --procedure open-loop --level-time -1 --json", "--level-time");
   expect_bad_input("board " + board + " --target 0 --injector 1 --sweep-rate 0 --json", "--sweep-rate");
+  expect_bad_input("board " + board + " --procedure open-loop --target 0 --injector 1 --json",
+                   "only with the paper's procedure");
 }
 
 }  // namespace

@@ -111,6 +111,12 @@ TEST(BoardProcedure, PapersProcedureMeasuresTheSelfTermShiftedByTheInjectorsTerm
     EXPECT_NEAR(half, self_half, kPi * std::abs(k_tj) / ks + fit) << injector;
     EXPECT_GE(centre, r.shift_lo_rad_per_s + r.third_axis_shift_rad_per_s - fit) << injector;
     EXPECT_LE(centre, r.shift_hi_rad_per_s + r.third_axis_shift_rad_per_s + fit) << injector;
+    // Each edge on its own: the self band's edge moved by -k_tj J_edge / K_s and the third axis's term.
+    const double third = r.third_axis_shift_rad_per_s;
+    EXPECT_GE(r.deadband.lower_rad_per_s, r.self_band_rad_per_s.lower_rad + r.shift_lo_rad_per_s + third - fit);
+    EXPECT_LE(r.deadband.lower_rad_per_s, r.self_band_rad_per_s.lower_rad + r.shift_hi_rad_per_s + third + fit);
+    EXPECT_GE(r.deadband.upper_rad_per_s, r.self_band_rad_per_s.upper_rad + r.shift_lo_rad_per_s + third - fit);
+    EXPECT_LE(r.deadband.upper_rad_per_s, r.self_band_rad_per_s.upper_rad + r.shift_hi_rad_per_s + third + fit);
     // So the band says k_tt, not k_tj: the inter-axis term (30% of k_tt here) would be a band 70% narrower.
     EXPECT_GT(half, 0.5 * self_half) << injector;
   }

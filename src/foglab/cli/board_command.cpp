@@ -68,6 +68,9 @@ int run_board(const BoardCliOptions& o) {
   }
   const bool paper = o.procedure != "open-loop";
   const bool open_loop = o.procedure != "paper";
+  if (!paper && (o.target || o.injector || o.all_pairs || !o.from.empty() || !o.to.empty() || !o.sweep_rate.empty())) {
+    throw InputError("--target, --injector, --all-pairs, --from, --to, --sweep-rate: only with the paper's procedure");
+  }
   const auto pairs = paper ? pairs_to_run(o) : std::vector<std::pair<int, int>>{};
 
   nlohmann::ordered_json j;
@@ -163,6 +166,15 @@ int run_board(const BoardCliOptions& o) {
         interval_json(r.self_band_exists, r.self_band_rad_per_s.lower_rad, r.self_band_rad_per_s.upper_rad);
     x["shift_range_theory_deg_per_h"] = interval_json(true, r.shift_lo_rad_per_s, r.shift_hi_rad_per_s);
     x["third_axis_shift_deg_per_h"] = dph(r.third_axis_shift_rad_per_s);
+    // Where the closed form puts each edge: the self band's edge moved by -k_tj J / K_s (J in [0, 2 pi)) and the
+    // third axis's term.
+    const double third = r.third_axis_shift_rad_per_s;
+    x["lower_edge_theory_range_deg_per_h"] =
+        interval_json(r.self_band_exists, r.self_band_rad_per_s.lower_rad + r.shift_lo_rad_per_s + third,
+                      r.self_band_rad_per_s.lower_rad + r.shift_hi_rad_per_s + third);
+    x["upper_edge_theory_range_deg_per_h"] =
+        interval_json(r.self_band_exists, r.self_band_rad_per_s.upper_rad + r.shift_lo_rad_per_s + third,
+                      r.self_band_rad_per_s.upper_rad + r.shift_hi_rad_per_s + third);
     x["gyro_time_s"] = db.gyro_time_s;
     ia.push_back(x);
   }
