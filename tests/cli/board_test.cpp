@@ -107,6 +107,30 @@ TEST_F(BoardCli, PapersProcedureReportsTheTargetsBandAndTheShiftRange) {
   EXPECT_GT(j["gyro_time_s"].get<double>(), 200.0);
 }
 
+TEST_F(BoardCli, OpenLoopMeasuresAPairTablesCurve) {
+  fast_board();
+  // A triangle: 1e-6 at 0, -1e-6 at pi, periodic, interpolated linearly; axis 0's error from axis 1's DAC.
+  write("xy.csv", "ramp_phase_rad,error_rad\n0,1e-6\n3.141592653589793,-1e-6\n");
+  const std::string board = write("T.toml",
+                                  "axes = [\"x.toml\", \"y.toml\", \"z.toml\"]\n[crosstalk]\n"
+                                  "matrix_k = [[1.6e-5, 0, 0], [0, 2e-5, 0], [0, 0, 1.2e-5]]\n"
+                                  "[[crosstalk.pair]]\naxis = 0\ndac = 1\ntable = \"xy.csv\"\n");
+  const CliRun r = run("board " + board + " --procedure open-loop --levels 17 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["pair_tables"].size(), 1u);
+  EXPECT_EQ(j["pair_tables"][0]["dac"], 1);
+  const auto& levels = j["open_loop"]["level_rad"][1];
+  const auto& errors = j["open_loop"]["error_rad"][1][0];  // DAC 1 frozen, axis 0's error
+  ASSERT_EQ(levels.size(), 17u);
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    double x = std::fmod(levels[l].get<double>(), 2.0 * M_PI);
+    if (x < 0.0) x += 2.0 * M_PI;
+    const double expected = x < M_PI ? 1e-6 - 2e-6 * x / M_PI : -1e-6 + 2e-6 * (x - M_PI) / M_PI;
+    EXPECT_NEAR(errors[l].get<double>(), expected, 1e-12) << l;  // noise-free: register rounding only
+  }
+}
+
 TEST_F(BoardCli, TextOutputPrintsBothMatrices) {
   const CliRun r = run("board " + example() + " --procedure open-loop");
   ASSERT_EQ(r.status, 0) << r.err;

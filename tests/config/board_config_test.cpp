@@ -128,6 +128,27 @@ TEST_F(BoardFile, RejectsMixedDacsSourcesAndInjectorCrosstalk) {
   expect_rejected(kGood, 2, "crosstalk_k");
 }
 
+TEST_F(BoardFile, LoadsPairTablesAndRejectsBadOnes) {
+  write("xy.csv", "ramp_phase_rad,error_rad\n0,1e-7\n3.14159,-1e-7\n");
+  const std::string base = "axes = [\"x.toml\", \"y.toml\", \"z.toml\"]\n[crosstalk]\n"
+                           "matrix_k = [[1.6e-7,0,0],[0,0,0],[0,0,0]]\n";
+  const BoardConfig b = load(base + "[[crosstalk.pair]]\naxis = 0\ndac = 1\ntable = \"xy.csv\"\n");
+  EXPECT_TRUE(b.has_pair_table(0, 1));
+  EXPECT_FALSE(b.has_pair_table(1, 0));
+  EXPECT_EQ(b.pair_table[0][1].error_rad.size(), 2u);
+  expect_rejected(base + "[[crosstalk.pair]]\naxis = 0\ndac = 0\ntable = \"xy.csv\"\n", 4, "a pair needs two axes");
+  expect_rejected(base + "[[crosstalk.pair]]\naxis = 1\ndac = 3\ntable = \"xy.csv\"\n", 6,
+                  "crosstalk.pair.dac: expected an axis");
+  expect_rejected(base + "[[crosstalk.pair]]\naxis = 0\ndac = 1\ntable = \"nope.csv\"\n", 7,
+                  "cannot open the crosstalk table");
+  expect_rejected(base + "[[crosstalk.pair]]\naxis = 0\ndac = 1\ntable = \"xy.csv\"\ngain = 2\n", 8,
+                  "crosstalk.pair.gain: unknown key");
+  expect_rejected("axes = [\"x.toml\", \"y.toml\", \"z.toml\"]\n[crosstalk]\n"
+                  "matrix_k = [[1.6e-7,5e-8,0],[0,0,0],[0,0,0]]\n[[crosstalk.pair]]\naxis = 0\ndac = 1\n"
+                  "table = \"xy.csv\"\n",
+                  4, "matrix_k[0][1] must be 0");
+}
+
 TEST_F(BoardFile, AnAxisFilesOwnErrorNamesThatFile) {
   write("y.toml", axis_toml("model = \"linear\"\nk = nan"));
   try {

@@ -11,6 +11,7 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "foglab/plant/crosstalk.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "../support/test_gyro.hpp"
 
@@ -163,6 +164,31 @@ TEST(BoardEngine, OpenLoopErrorIsTheHeldDacThroughTheMatrix) {
     }
     EXPECT_NEAR(e.mean_error_rad(static_cast<int>(i)), expected, tolerance) << i;
     EXPECT_GT(e.error_samples(static_cast<int>(i)), 0);
+  }
+}
+
+TEST(BoardEngine, APairTableAddsItsCurveOfTheOtherDacsPhase) {
+  // e_01(R_1) = A sin(R_1) + B as a 64-row table (interpolated linearly, periodic); k_01 = 0 in the matrix.
+  Matrix3 k{{{2e-4, 0.0, 0.0}, {0.0, 1.5e-4, 0.0}, {0.0, 0.0, 2.5e-4}}};
+  BoardConfig b = make_board(k, {2200.0, 1000.0, 1700.0});
+  CrosstalkTableData t;
+  for (int l = 0; l < 64; ++l) {
+    t.ramp_phase_rad.push_back(kTwoPi * l / 64.0);
+    t.error_rad.push_back(3e-5 * std::sin(kTwoPi * l / 64.0) + 1e-5);
+  }
+  b.pair_table[0][1] = t;
+  CrosstalkParams table_model;
+  table_model.model = CrosstalkModel::kTable;
+  const double lsb = kTwoPi / std::ldexp(1.0, 18);
+  BoardEngine e(b, constant_rates({0.0, 0.0, 0.0}), {.include_earth_rate = false, .open_loop = true});
+  for (const std::int64_t code : {-200000, -1000, 0, 777, 131071, 250000}) {
+    e.hold_code(1, code);
+    e.clear_error_sums();
+    e.advance(0, 300);
+    // Axis 0 (its own DAC at 0, so no self term) sees the table at axis 1's code; axis 2 sees nothing of it.
+    const double expected = crosstalk_error_rad(table_model, t, static_cast<double>(code) * lsb);
+    EXPECT_NEAR(e.mean_error_rad(0), expected, kTwoPi / std::ldexp(1.0, 48)) << code;
+    EXPECT_NEAR(e.mean_error_rad(2), 0.0, 1e-15) << code;
   }
 }
 

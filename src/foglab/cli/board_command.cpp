@@ -78,6 +78,13 @@ int run_board(const BoardCliOptions& o) {
   j["procedure"] = o.procedure;
   j["crosstalk_source"] = std::string(enum_to_name(board.source));
   j["k_matrix_configured"] = matrix_json(board.matrix_k);
+  nlohmann::ordered_json tables = nlohmann::ordered_json::array();
+  for (std::size_t r = 0; r < board.axes.size(); ++r) {
+    for (std::size_t c = 0; c < board.axes.size(); ++c) {
+      if (board.has_pair_table(r, c)) tables.push_back({{"axis", r}, {"dac", c}, {"table", board.pair_table_file[r][c]}});
+    }
+  }
+  j["pair_tables"] = tables;  // their terms are 0 in k_matrix_configured
   double gyro_time_s = 0.0;
 
   std::optional<BoardCharacterization> ch;
@@ -107,7 +114,14 @@ int run_board(const BoardCliOptions& o) {
     j["k_matrix_estimate"] = matrix_json(ch->k_estimate);
     j["k_matrix_sd"] = matrix_json(ch->k_sd);
     j["method"] = "open-loop";
-    j["open_loop"] = {{"levels", ch->levels}, {"level_time_s", ch->level_time_s}, {"gyro_time_s", ch->gyro_time_s}};
+    nlohmann::ordered_json ol;
+    ol["levels"] = ch->levels;
+    ol["level_time_s"] = ch->level_time_s;
+    ol["gyro_time_s"] = ch->gyro_time_s;
+    // Per frozen DAC j: its levels, and every axis i's mean error at each (error_rad[j][i][l]).
+    ol["level_rad"] = ch->level_rad;
+    ol["error_rad"] = ch->error_rad;
+    j["open_loop"] = ol;
   } else {
     // The paper's procedure sees only the diagonal: the band's width is the self term's.
     nlohmann::ordered_json m = nlohmann::ordered_json::array();

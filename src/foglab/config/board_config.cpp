@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include "foglab/config/crosstalk_table_csv.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/error.hpp"
 
@@ -85,6 +86,61 @@ void reconcile_self_term(GyroConfig& axis, double& k_ii, const std::string& file
   }
 }
 
+// [[crosstalk.pair]] entries: axis, dac, table (see the header).
+void read_pair_tables(const toml::node& node, const std::string& file, const std::string& base_dir, BoardConfig& b) {
+  const toml::array* list = node.as_array();
+  if (list == nullptr || !list->is_array_of_tables()) {
+    throw InputError(located_message(file, line_of(node), "crosstalk.pair", "expected [[crosstalk.pair]] tables"));
+  }
+  for (const toml::node& entry : *list) {
+    const toml::table& t = *entry.as_table();
+    const long line = line_of(entry);
+    for (const auto& [key, value] : t) {
+      const std::string k(key.str());
+      if (k != "axis" && k != "dac" && k != "table") {
+        throw InputError(located_message(file, line_of(value), "crosstalk.pair." + k, "unknown key"));
+      }
+    }
+    auto axis_index = [&](const char* key) {
+      const toml::node* n = t.get(key);
+      const std::string q = std::string("crosstalk.pair.") + key;
+      if (n == nullptr) throw InputError(located_message(file, line, q, "required key is missing"));
+      if (!n->is_integer() || **n->as_integer() < 0 || **n->as_integer() >= kBoardAxes) {
+        throw InputError(located_message(file, line_of(*n), q, "expected an axis: 0, 1 or 2"));
+      }
+      return static_cast<std::size_t>(**n->as_integer());
+    };
+    const std::size_t i = axis_index("axis");
+    const std::size_t j = axis_index("dac");
+    if (i == j) {
+      throw InputError(located_message(file, line, "crosstalk.pair",
+                                       "a pair needs two axes: the self term belongs to the axis file"));
+    }
+    const toml::node* tn = t.get("table");
+    if (tn == nullptr || !tn->is_string()) {
+      throw InputError(located_message(file, tn ? line_of(*tn) : line, "crosstalk.pair.table", "expected a file name"));
+    }
+    std::filesystem::path path(**tn->as_string());
+    if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+    const std::string key = "crosstalk.pair[" + std::to_string(i) + "][" + std::to_string(j) + "]";
+    if (b.has_pair_table(i, j)) throw InputError(located_message(file, line, key, "given twice"));
+    if (b.matrix_k[i][j] != 0.0) {
+      throw InputError(located_message(file, line, key,
+                                       "has a table: matrix_k[" + std::to_string(i) + "][" + std::to_string(j) +
+                                           "] must be 0 (one description of the term)"));
+    }
+    try {
+      b.pair_table[i][j] = read_crosstalk_table_csv(path.lexically_normal().string());
+    } catch (const InputError& e) {
+      throw InputError(located_message(file, line_of(*tn), "crosstalk.pair.table", e.what()));
+    }
+    if (b.pair_table[i][j].error_rad.size() < 2) {
+      throw InputError(located_message(file, line_of(*tn), "crosstalk.pair.table", "a table needs at least two rows"));
+    }
+    b.pair_table_file[i][j] = path.lexically_normal().string();
+  }
+}
+
 }  // namespace
 
 BoardConfig parse_board_config(std::string_view toml_text, const std::string& file, const std::string& base_dir) {
@@ -133,7 +189,7 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
   if (xt == nullptr) throw InputError(located_message(file, line_of(*xt_node), "crosstalk", "expected a table"));
   for (const auto& [key, node] : *xt) {
     const std::string k(key.str());
-    if (k != "matrix_k" && k != "source") {
+    if (k != "matrix_k" && k != "source" && k != "pair") {
       throw InputError(located_message(file, line_of(node), "crosstalk." + k, "unknown key"));
     }
   }
@@ -158,6 +214,8 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
       throw InputError(located_message(file, source_line, "crosstalk.source", "expected \"feedback\" or \"drive\""));
     }
   }
+
+  if (const toml::node* pairs = xt->get("pair")) read_pair_tables(*pairs, file, base_dir, b);
 
   const int bits = b.axes[0].loop.ramp_bits;
   for (int i = 0; i < kBoardAxes; ++i) {

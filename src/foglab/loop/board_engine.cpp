@@ -59,6 +59,15 @@ BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBo
     a.self = std::make_shared<const CrosstalkCodeTable>(c, extend);
     for (std::size_t j = 0; j < axes_.size(); ++j) {
       a.cross_q[j] = j == i ? 0 : std::llrint(board.matrix_k[i][j] * 0x1.0p48);
+      if (j != i && board.has_pair_table(i, j)) {
+        // e_ij per code of axis j's DAC, over its architecture's range and 2^N codes above it (the injector's
+        // staircase J in [0, 2^N), and the summed drive c + J).
+        GyroConfig g = board.axes[j];
+        g.crosstalk = CrosstalkParams{};
+        g.crosstalk.model = CrosstalkModel::kTable;
+        g.table_data = board.pair_table[i][j];
+        a.cross_table[j] = std::make_shared<const CrosstalkCodeTable>(g, /*extend_for_injector=*/true);
+      }
     }
   }
   if (target_ >= 0) {
@@ -90,7 +99,7 @@ void BoardEngine::hold_code(int axis, std::int64_t code) {
   }
   a.held_code = code;
   a.dac.reset(code);
-  a.visible_units = code * a.lsb_units;
+  a.visible_code = code;
 }
 
 void BoardEngine::clear_error_sums() {
@@ -134,15 +143,19 @@ std::int64_t BoardEngine::demodulate(std::size_t i) {
     Axis& src = axes_[static_cast<std::size_t>(source_axis_)];
     if (drive_crosstalk_) {
       xt_code += injector_code_;
-      a.visible_units = xt_code * a.lsb_units;
-      src.visible_units = 0;
+      a.visible_code = xt_code;
+      src.visible_code = 0;
     } else {
-      src.visible_units = injector_code_ * src.lsb_units;
+      src.visible_code = injector_code_;
     }
   }
   if (a.self->active) d += a.self->units[static_cast<std::size_t>(xt_code + a.self->offset)];
   for (std::size_t j = 0; j < axes_.size(); ++j) {
-    if (a.cross_q[j] != 0) d += static_cast<std::int64_t>((static_cast<int128>(axes_[j].visible_units) * a.cross_q[j]) >> 48);
+    const Axis& b = axes_[j];
+    if (a.cross_q[j] != 0) {
+      d += static_cast<std::int64_t>((static_cast<int128>(b.visible_code * b.lsb_units) * a.cross_q[j]) >> 48);
+    }
+    if (a.cross_table[j]) d += a.cross_table[j]->units[static_cast<std::size_t>(b.visible_code + a.cross_table[j]->offset)];
   }
   return d;
 }
@@ -170,7 +183,7 @@ void BoardEngine::update(std::size_t i, std::int64_t d) {
   a.period.sum_input_rad_per_s += a.rate[k];
   a.period.resets += (jump != 0);
   a.period.net_resets += jump;
-  a.visible_units = (code + (drive_crosstalk_ && static_cast<int>(i) == target_ ? injector_code_ : 0)) * a.lsb_units;
+  a.visible_code = code + (drive_crosstalk_ && static_cast<int>(i) == target_ ? injector_code_ : 0);
 }
 
 void BoardEngine::run_until(std::size_t axis, std::int64_t target_step) {

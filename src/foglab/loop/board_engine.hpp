@@ -3,7 +3,8 @@
 //   d_i,n = phi_s,i(t) + Delta_i,n + e_ii(c_i,n LSB) + sum_{j != i} k_ij R_j(t) + w_i,n      at t = n tau_i
 // e_ii the axis's own (self) crosstalk model, evaluated per DAC code exactly as the phase engine does, and R_j(t)
 // axis j's DAC output phase c_j LSB as it is at axis i's demodulation instant t: a zero-order hold between axis j's
-// updates (the cross term in register units: floor(R_j k_ij,q / 2^48), k_ij,q = round(k_ij 2^48)).
+// updates (the cross term in register units: floor(R_j k_ij,q / 2^48), k_ij,q = round(k_ij 2^48)). A pair with a
+// table (BoardConfig::pair_table) adds e_ij(R_j) instead, evaluated per DAC code of axis j as the self term is.
 //
 // Clocks. Time is an integer number of picoseconds, tau_i,ps = round(tau_i / 1 ps); axis i's n-th demodulation is at
 // n tau_i,ps. The event loop takes the earliest pending instant; every axis due then demodulates first (reading the
@@ -82,7 +83,10 @@ class BoardEngine {
   double rate_register_rad(int axis) const { return units_to_phase(axes_[idx(axis)].integrator.rate); }
   double unwrapped_ramp_rad(int axis) const;
   std::int64_t total_resets(int axis) const { return axes_[idx(axis)].total_resets; }
-  double dac_phase_rad(int axis) const { return units_to_phase(axes_[idx(axis)].visible_units); }
+  double dac_phase_rad(int axis) const {
+    const Axis& a = axes_[idx(axis)];
+    return units_to_phase(a.visible_code * a.lsb_units);
+  }
 
  private:
   static constexpr std::int64_t kBlock = 2048;
@@ -101,7 +105,8 @@ class BoardEngine {
     std::array<std::int64_t, kBoardAxes> cross_q{};  // round(k_ij 2^48), 0 on the diagonal
     std::int64_t lsb_units = 0;
     std::int64_t held_code = 0;      // open loop
-    std::int64_t visible_units = 0;  // the phase the other axes' detection sees (ZOH)
+    std::array<std::shared_ptr<const CrosstalkCodeTable>, kBoardAxes> cross_table;  // per-pair tables, or null
+    std::int64_t visible_code = 0;   // the DAC code (phase / LSB) the other axes' detection sees (ZOH)
     bool ticks = true;               // false for the injection source: its DAC follows the target's clock
     std::int64_t step = 0;
     std::int64_t total_resets = 0;
