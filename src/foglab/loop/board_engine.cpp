@@ -68,6 +68,11 @@ BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBo
         g.table_data = board.pair_table[i][j];
         a.cross_table[j] = std::make_shared<const CrosstalkCodeTable>(g, /*extend_for_injector=*/true);
       }
+      if (a.cross_q[j] != 0 || a.cross_table[j]) {
+        const std::int64_t* table =
+            a.cross_table[j] ? a.cross_table[j]->units.data() + a.cross_table[j]->offset : nullptr;
+        a.cross[static_cast<std::size_t>(a.cross_count++)] = {j, axes_[j].lsb_units, a.cross_q[j], table};
+      }
     }
   }
   if (target_ >= 0) {
@@ -150,12 +155,11 @@ std::int64_t BoardEngine::demodulate(std::size_t i) {
     }
   }
   if (a.self->active) d += a.self->units[static_cast<std::size_t>(xt_code + a.self->offset)];
-  for (std::size_t j = 0; j < axes_.size(); ++j) {
-    const Axis& b = axes_[j];
-    if (a.cross_q[j] != 0) {
-      d += static_cast<std::int64_t>((static_cast<int128>(b.visible_code * b.lsb_units) * a.cross_q[j]) >> 48);
-    }
-    if (a.cross_table[j]) d += a.cross_table[j]->units[static_cast<std::size_t>(b.visible_code + a.cross_table[j]->offset)];
+  for (int m = 0; m < a.cross_count; ++m) {
+    const Axis::CrossTerm& c = a.cross[static_cast<std::size_t>(m)];
+    const std::int64_t code = axes_[c.j].visible_code;
+    d += c.table != nullptr ? c.table[code]
+                            : static_cast<std::int64_t>((static_cast<int128>(code * c.lsb_units) * c.q) >> 48);
   }
   return d;
 }

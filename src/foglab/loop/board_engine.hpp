@@ -106,6 +106,15 @@ class BoardEngine {
     std::int64_t lsb_units = 0;
     std::int64_t held_code = 0;      // open loop
     std::array<std::shared_ptr<const CrosstalkCodeTable>, kBoardAxes> cross_table;  // per-pair tables, or null
+    // The nonzero inter-axis terms, for the per-step loop: axis j, its LSB, and k_ij,q or the table (at code 0).
+    struct CrossTerm {
+      std::size_t j = 0;
+      std::int64_t lsb_units = 0;
+      std::int64_t q = 0;
+      const std::int64_t* table = nullptr;
+    };
+    std::array<CrossTerm, kBoardAxes - 1> cross{};
+    int cross_count = 0;
     std::int64_t visible_code = 0;   // the DAC code (phase / LSB) the other axes' detection sees (ZOH)
     bool ticks = true;               // false for the injection source: its DAC follows the target's clock
     std::int64_t step = 0;
