@@ -72,7 +72,7 @@ TEST(BoardProcedure, OpenLoopRecoversTheMatrixUnderNoiseWithinItsStatistics) {
 }
 
 // The paper's procedure on axis 0 with axis `injector`'s DAC: a sweep over +-2.5 self half-widths in 200 s,
-// slow against tau / k (plateau (tau / k) dOmega/dt = 3% of the half-width).
+// slow against tau / k (plateau (tau / k) dOmega/dt = 1.7% of the half-width).
 InterAxisResult paper_run(const BoardConfig& b, int injector) {
   const DerivedQuantities d = derive(b.axes[0]);
   const double half = kTwoPi * 1.6e-5 / d.sagnac_scale_s;
