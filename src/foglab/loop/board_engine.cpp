@@ -1,5 +1,6 @@
 #include "foglab/loop/board_engine.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -81,6 +82,7 @@ BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBo
     injector_dac_ = InjectorDac(c.loop.ramp_bits);
     injector_lsb_units_ = std::llrint(g * static_cast<double>(axes_[static_cast<std::size_t>(target_)].lsb_units));
     axes_[static_cast<std::size_t>(source_axis_)].ticks = false;
+    axes_[static_cast<std::size_t>(source_axis_)].next_ps = std::numeric_limits<std::int64_t>::max();
   }
 }
 
@@ -168,6 +170,7 @@ void BoardEngine::update(std::size_t i, std::int64_t d) {
   Axis& a = axes_[i];
   const auto k = static_cast<std::size_t>(a.step % kBlock);
   ++a.step;
+  a.next_ps += a.tau_ps;
   if (open_loop_) {
     a.error_sum += d;
     ++a.error_count;
@@ -194,14 +197,12 @@ void BoardEngine::run_until(std::size_t axis, std::int64_t target_step) {
   std::array<std::size_t, kBoardAxes> due{};
   std::array<std::int64_t, kBoardAxes> d{};
   while (axes_[axis].step < target_step) {
-    std::int64_t t = std::numeric_limits<std::int64_t>::max();
-    for (const Axis& a : axes_) {
-      if (a.ticks) t = std::min(t, a.step * a.tau_ps);
-    }
+    static_assert(kBoardAxes == 3);
+    const std::int64_t t = std::min({axes_[0].next_ps, axes_[1].next_ps, axes_[2].next_ps});
     FOGLAB_CHECK(t < std::numeric_limits<std::int64_t>::max() / 2, "board time beyond the picosecond clock's range");
     std::size_t n = 0;
     for (std::size_t i = 0; i < axes_.size(); ++i) {
-      if (axes_[i].ticks && axes_[i].step * axes_[i].tau_ps == t) due[n++] = i;
+      if (axes_[i].next_ps == t) due[n++] = i;
     }
     // Every axis due now reads the DACs as they are, then all of them update (simultaneous instants).
     for (std::size_t m = 0; m < n; ++m) d[m] = demodulate(due[m]);

@@ -118,6 +118,7 @@ class BoardEngine {
     std::int64_t visible_code = 0;   // the DAC code (phase / LSB) the other axes' detection sees (ZOH)
     bool ticks = true;               // false for the injection source: its DAC follows the target's clock
     std::int64_t step = 0;
+    std::int64_t next_ps = 0;  // step tau_ps: the instant of the next demodulation (int64::max when not ticking)
     std::int64_t total_resets = 0;
     std::int64_t net_resets = 0;
     OutputPeriod period;
