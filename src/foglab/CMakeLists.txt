@@ -20,9 +20,32 @@ foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_te
 foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/swept_fit.cpp
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
                  DEPS foglab::loop foglab::io Eigen3::Eigen)
+# report: the HTML reports. uPlot's JS and CSS (node_modules, installed by `make deps` with npm ci) and the page's own
+# renderer are embedded into a generated .cpp, so the binary needs no file at run time.
+set(FOGLAB_UPLOT_DIST ${PROJECT_SOURCE_DIR}/node_modules/uplot/dist)
+foreach(asset uPlot.iife.min.js uPlot.min.css)
+  if(NOT EXISTS ${FOGLAB_UPLOT_DIST}/${asset})
+    message(FATAL_ERROR "foglab: ${FOGLAB_UPLOT_DIST}/${asset} is missing; the HTML reports embed it. "
+                        "Run `make deps` (scripts/install-deps runs npm ci from package-lock.json).")
+  endif()
+endforeach()
+set(report_inputs ${FOGLAB_UPLOT_DIST}/uPlot.iife.min.js ${FOGLAB_UPLOT_DIST}/uPlot.min.css
+    ${CMAKE_CURRENT_SOURCE_DIR}/report/report_page.js ${CMAKE_CURRENT_SOURCE_DIR}/report/report_page.css)
+string(REPLACE ";" "|" report_inputs_arg "${report_inputs}")
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+                   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+                           -DINPUTS=${report_inputs_arg} "-DNAMES=uplot_js|uplot_css|page_js|page_css"
+                           -P ${PROJECT_SOURCE_DIR}/cmake/FoglabEmbed.cmake
+                   DEPENDS ${report_inputs} ${PROJECT_SOURCE_DIR}/cmake/FoglabEmbed.cmake
+                   COMMENT "Embedding the report assets (uPlot, report_page.js/.css)" VERBATIM)
+foglab_add_layer(report SOURCES report/envelope_decimator.cpp report/report_page.cpp report/sweep_charts.cpp
+                 report/simulate_charts.cpp report/analysis_charts.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+                 DEPS foglab::procedures foglab::analysis foglab::io nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(foglab_report PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
-                 cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp
-                 DEPS foglab::loop foglab::io foglab::analysis foglab::procedures CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+                 cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp cli/progress.cpp
+                 cli/report_options.cpp
+                 DEPS foglab::loop foglab::io foglab::analysis foglab::procedures foglab::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(foglab cli/main.cpp)
 target_link_libraries(foglab PRIVATE foglab::cli_lib)

@@ -34,10 +34,10 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  RunResult run(const std::string& args) {
+  RunResult run(const std::string& args, const std::string& program = FOGLAB_CLI) {
     const fs::path out = dir_ / "stdout";
     const fs::path err = dir_ / "stderr";
-    const std::string cmd = std::string(FOGLAB_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() +
+    const std::string cmd = program + " " + args + " >" + out.string() + " 2>" + err.string() +
                             " </dev/null";
     const int raw = std::system(cmd.c_str());
     RunResult r;
@@ -190,6 +190,53 @@ TEST_F(Cli, HelpAndVersionExitZero) {
   EXPECT_EQ(run("--help").status, 0);
   EXPECT_EQ(run("simulate --help").status, 0);
   EXPECT_EQ(run("--version").status, 0);
+}
+
+// --report on each command that takes it: a folder that does not exist is bad input, found before the run.
+TEST_F(Cli, ReportInAMissingFolderIsBadInput) {
+  const std::string bad = " --report " + (dir_ / "no-such-folder" / "r.html").string();
+  const std::string log = std::string(FOGLAB_SOURCE_DIR) + "/data/kvh1750_static.jsonl";
+  expect_bad_input("deadband " + example() + bad, "--report");
+  expect_bad_input("simulate " + example() + " --rate 0.2 --duration 1" + bad, "--report");
+  expect_bad_input("characterize " + example() + " --engine phase" + bad, "--report");
+  expect_bad_input("allan " + log + " --rate-col wx --units deg/s --rate-hz 250" + bad, "--report");
+  expect_bad_input("analyze " + log + " --rate-col wx --applied-col wy --rate-hz 250" + bad, "--report");
+  expect_bad_input("characterize " + example() + " --engine phase --report " + dir_.string(), "is a folder");
+}
+
+// The page stands alone: every script and style inline, nothing it could fetch (the browser tests load it).
+TEST_F(Cli, ReportIsOneSelfContainedPage) {
+  const std::string page = (dir_ / "e.html").string();
+  const RunResult r = run("characterize " + example() + " --engine phase --points 8 --json --report " + page);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = slurp(page);
+  EXPECT_NE(html.find("<script type=\"application/json\" id=\"foglab-data\">"), std::string::npos);
+  EXPECT_NE(html.find("uPlot"), std::string::npos);
+  for (const char* fetch : {"<script src", "<link", "@import", "<iframe", "<img"}) {
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  }
+  EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
+  // The --json object is in the page as it was printed (the numbers' text: nlohmann's shortest round trip).
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NE(html.find("\"predicted_upper_deg_per_h\":" + j["predicted_upper_deg_per_h"].dump()), std::string::npos);
+}
+
+// Progress (cli/progress.hpp) shows after 2 s: a 5000 s run of the paper's gyro takes 2.5 to 3.5 s
+// (1500 to 2000 gyro s/s here). With stderr not a
+// terminal it says nothing unless --progress asks; on a terminal (script(1) gives one) it shows by itself.
+TEST_F(Cli, ProgressOnlyOnATerminalOrWhenAsked) {
+  const std::string args = "simulate " + example() + " --rate 0.2 --duration 5000";
+  const RunResult silent = run(args);
+  ASSERT_EQ(silent.status, 0);
+  EXPECT_EQ(silent.err, "");
+  const RunResult asked = run(args + " --json --progress");
+  ASSERT_EQ(asked.status, 0);
+  EXPECT_NE(asked.err.find("foglab simulate: 100.0 %, done in"), std::string::npos) << asked.err;
+  EXPECT_NE(asked.err.find("gyro s/s"), std::string::npos) << asked.err;
+  EXPECT_TRUE(nlohmann::json::accept(asked.out));  // stdout stays pure JSON
+  const RunResult tty = run("-c '" + std::string(FOGLAB_CLI) + " " + args + "' /dev/null", "script -qe");
+  ASSERT_EQ(tty.status, 0) << tty.err;
+  EXPECT_NE(tty.out.find("foglab simulate: 100.0 %, done in"), std::string::npos) << tty.out;
 }
 
 }  // namespace

@@ -18,16 +18,19 @@
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/log_options.hpp"
+#include "foglab/cli/report_options.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/quantity.hpp"
 #include "foglab/io/log_reader.hpp"
 #include "foglab/io/timestamp_check.hpp"
+#include "foglab/report/analysis_charts.hpp"
 
 namespace foglab::cli {
 namespace {
 
 struct AllanOptions {
   CommonOptions common;
+  ReportOptions report;
   LogOptions log;
   std::string taus = "octave";
   bool modified = false;
@@ -74,8 +77,9 @@ constexpr TermName kTerms[] = {
     {NoiseTerm::kRateRamp, "rate_ramp_deg_per_h_per_h", kRampScale},
 };
 
+// charts: when a report is wanted, the axis's chart goes there.
 nlohmann::ordered_json axis_json(const std::string& column, const IntegratedAngle& angle, double tau0,
-                                 const AllanOptions& o, const TauChoice& taus) {
+                                 const AllanOptions& o, const TauChoice& taus, std::vector<Chart>* charts) {
   const auto samples = static_cast<std::int64_t>(angle.samples());
   if (samples < 4) {
     throw InputError(fmt::format("{}: column '{}': {} samples, at least 4 are needed", o.log.path, column, samples));
@@ -141,6 +145,7 @@ nlohmann::ordered_json axis_json(const std::string& column, const IntegratedAngl
     }
   }
   if (can_fit) fit_j["chi2_per_dof"] = fit.chi2_per_dof;
+  if (charts) charts->push_back(allan_chart(column, adev, can_fit ? &fit : nullptr, o.confidence));
   // The SPEC fields: the IEEE 952 readout, else the fitted term when the fit found it, else null.
   for (const TermName& t : kTerms) {
     const auto idx = static_cast<std::size_t>(t.term);
@@ -158,6 +163,7 @@ nlohmann::ordered_json axis_json(const std::string& column, const IntegratedAngl
 
 int run_allan(const AllanOptions& o) {
   if (!(o.confidence > 0.0 && o.confidence < 1.0)) throw InputError("--confidence: must lie in (0, 1)");
+  check_report_option(o.report);
   const TauChoice taus = parse_taus(o.taus);
   OpenedLog log = open_rate_log(o.log, /*want_applied=*/false);
   const std::size_t nrates = log.rate_columns.size();
@@ -167,7 +173,14 @@ int run_allan(const AllanOptions& o) {
   if (log.time_column) check.emplace(o.log.path, log.reader->columns()[*log.time_column], log.nominal_interval_s);
   const std::size_t width = log.reader->selected().size();
   std::vector<double> block(width * 16384);
+  // Progress over the reading when the format states its length (.npy).
+  const auto hint = static_cast<double>(log.reader->rows_hint());
+  const std::unique_ptr<Progress> progress =
+      hint > 0.0 ? make_command_progress("allan", hint, "samples", o.common, o.report) : nullptr;
+  double rows_read = 0.0;
   while (const std::size_t rows = log.reader->read(block)) {
+    rows_read += static_cast<double>(rows);
+    if (progress) progress->update(rows_read);
     if (check) {
       for (std::size_t r = 0; r < rows; ++r) check->add(block[r * width + width - 1], log.reader->line_of(r));
     }
@@ -178,6 +191,7 @@ int run_allan(const AllanOptions& o) {
     }
     for (std::size_t c = 0; c < nrates; ++c) angles[c].add_strided(block.data() + c, rows, width);
   }
+  if (progress) progress->finish();
   double tau0 = log.nominal_interval_s;
   std::optional<TimestampReport> report;
   if (check) report = check->report();
@@ -187,8 +201,10 @@ int run_allan(const AllanOptions& o) {
   }
 
   nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+  std::vector<Chart> charts;
   for (std::size_t c = 0; c < nrates; ++c) {
-    axes.push_back(axis_json(log.reader->columns()[log.rate_columns[c]], angles[c], tau0, o, taus));
+    axes.push_back(axis_json(log.reader->columns()[log.rate_columns[c]], angles[c], tau0, o, taus,
+                             o.report.path.empty() ? nullptr : &charts));
   }
   nlohmann::ordered_json j;
   j["log"] = o.log.path;
@@ -204,6 +220,7 @@ int run_allan(const AllanOptions& o) {
   j["tau0_source"] = log.nominal_interval_s > 0.0 ? "--rate-hz" : "time column (mean interval)";
   j["warnings"] = warnings;
   if (nrates > 1) j["axes"] = axes;
+  write_command_report(o.report, "allan", "foglab allan: " + o.log.path, nullptr, j, std::move(charts));
 
   if (o.common.json) {
     print_json(j);
@@ -250,6 +267,7 @@ Command register_allan(CLI::App& root) {
   app->add_option("--confidence", o->confidence, "two-sided confidence of the intervals (default 0.683)")
       ->type_name("P");
   add_output_options(*app, o->common);
+  add_report_options(*app, o->report);
   return {app, [o] { return run_allan(*o); }};
 }
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include <fmt/format.h>
@@ -23,16 +24,19 @@
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/log_options.hpp"
+#include "foglab/cli/report_options.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/report/sweep_charts.hpp"
 
 namespace foglab::cli {
 namespace {
 
 struct AnalyzeOptions {
   CommonOptions common;
+  ReportOptions report;
   LogOptions log;
   std::string profile;
   std::string ramp_reset;
@@ -130,6 +134,7 @@ nlohmann::ordered_json or_null(bool ok, double v) { return ok ? nlohmann::ordere
 
 int run_analyze(const AnalyzeOptions& o) {
   if (!(o.z > 0.0 && std::isfinite(o.z))) throw InputError("--z: must be a positive number");
+  check_report_option(o.report);
   const LockArchitecture arch = architecture(o);
   OpenedLog log = open_rate_log(o.log, /*want_applied=*/o.profile.empty(), /*allow_several_rates=*/false);
   if (o.profile.empty() && !log.applied_column) {
@@ -302,6 +307,34 @@ int run_analyze(const AnalyzeOptions& o) {
   j["block_applied_deg_per_h"] = ba;
   j["block_output_deg_per_h"] = bo;
   j["block_output_se_deg_per_h"] = bs;
+  if (!o.report.path.empty()) {
+    LogSweep sweep{s.time_s, s.applied, s.output, blocks, std::nullopt, std::nullopt, {}};
+    if (model) {
+      sweep.band_deg_per_h = {{j["lower_deg_per_h"].get<double>(), j["upper_deg_per_h"].get<double>()}};
+    } else if (have) {
+      sweep.band_deg_per_h = {{fit->lower, fit->upper}};
+      const std::vector<double> predicted = swept_lock_model(fit->value, arch, s.time_s, s.applied, fit->start);
+      sweep.model_deg_per_h.assign(s.output.size(), std::numeric_limits<double>::quiet_NaN());
+      for (std::size_t i = fit->start.first_sample; i < std::min(fit->end, s.output.size()); ++i) {
+        sweep.model_deg_per_h[i] = predicted[i - fit->start.first_sample];
+      }
+    }
+    if (zone) {
+      sweep.zero_output_time_s = {{blocks[zone->first_block].time_s,
+                                   blocks[zone->first_block + zone->blocks - 1].time_s}};
+    }
+    std::vector<Chart> charts = log_sweep_charts(sweep);
+    if (model) {
+      for (Chart& c : sweep_charts(load_gyro_config(o.log.gyro), *model)) {
+        c.id = "gyro-model-" + c.id;
+        c.title = "Gyro-model fit on the log's block means: " + c.title;
+        charts.push_back(std::move(c));
+      }
+    }
+    write_command_report(o.report, "analyze", "foglab analyze: " + o.log.path,
+                         o.log.gyro.empty() ? nlohmann::ordered_json() : config_to_json(load_gyro_config(o.log.gyro)),
+                         j, std::move(charts));
+  }
 
   if (o.common.json) {
     print_json(j);
@@ -354,6 +387,7 @@ Command register_analyze(CLI::App& root) {
   app->add_option("--block", o->block, "samples per block average (default: 1/400 of the log)")->type_name("N");
   app->add_option("--z", o->z, "flatness criterion in standard errors (default 4)")->type_name("Z");
   add_output_options(*app, o->common);
+  add_report_options(*app, o->report);
   return {app, [o] { return run_analyze(*o); }};
 }
 

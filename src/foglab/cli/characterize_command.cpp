@@ -9,15 +9,18 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/report_options.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/loop/characterize.hpp"
+#include "foglab/report/analysis_charts.hpp"
 
 namespace foglab::cli {
 namespace {
 
 struct CharacterizeCliOptions {
   CommonOptions common;
+  ReportOptions report;
   int points = 64;
   std::int64_t taus = 200;
   std::string engine = "sample";
@@ -26,6 +29,7 @@ struct CharacterizeCliOptions {
 int run_characterize(const CharacterizeCliOptions& o) {
   const GyroConfig config = load_gyro(o.common);
   const DerivedQuantities d = derive(config);
+  check_report_option(o.report);
   const EngineKind kind = o.engine == "phase" ? EngineKind::kPhase : EngineKind::kSample;
   const Characterization c = characterize(config, kind, {.points = o.points, .taus_per_point = o.taus});
   const double lower = rad_per_s_to_deg_per_h(c.predicted_rate_rad_per_s.lower_rad);
@@ -45,6 +49,9 @@ int run_characterize(const CharacterizeCliOptions& o) {
   j["predicted_lower_applied_deg_per_h"] = lower - d.earth_rate_input_deg_per_h;
   j["predicted_upper_applied_deg_per_h"] = upper - d.earth_rate_input_deg_per_h;
   j["peak_to_peak_error_rad"] = c.predicted_phase.upper_rad - c.predicted_phase.lower_rad;
+  write_command_report(o.report, "characterize",
+                       fmt::format("foglab characterize: {}, open-loop e(R) on the {} engine", config.name, o.engine),
+                       config_to_json(config), j, {error_curve_chart(c.ramp_phase_rad, c.error_rad, o.engine)});
   if (o.common.json) {
     print_json(j);
     return 0;
@@ -68,6 +75,7 @@ Command register_characterize(CLI::App& root) {
   auto o = std::make_shared<CharacterizeCliOptions>();
   CLI::App* app = root.add_subcommand("characterize", "open-loop e(R) and the dead band it predicts");
   add_gyro_options(*app, o->common);
+  add_report_options(*app, o->report);
   app->add_option("--points", o->points, "ramp levels over the architecture's range")->type_name("P");
   app->add_option("--taus", o->taus, "sample engine: transit times averaged per level")->type_name("N");
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));

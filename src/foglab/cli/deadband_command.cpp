@@ -10,18 +10,21 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/report_options.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/quantity.hpp"
 #include "foglab/procedures/adaptive_edge_search.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
+#include "foglab/report/sweep_charts.hpp"
 
 namespace foglab::cli {
 namespace {
 
 struct DeadbandCliOptions {
   CommonOptions common;
+  ReportOptions report;
   std::string method = "injected";
   std::string from;
   std::string to;
@@ -121,10 +124,29 @@ nlohmann::ordered_json to_json(const GyroConfig& c, const DeadbandResult& r, con
   return j;
 }
 
+// The adaptive search's dwells: the input level of each against the gyro time at its start.
+Chart adaptive_dwell_chart(const AdaptiveSearchResult& a) {
+  Chart c;
+  c.id = "dwells";
+  c.title = "Dwell levels of the adaptive edge search";
+  c.x_label = "gyro time at the dwell's start (s)";
+  c.y_label = "input rate (deg/h)";
+  std::vector<double> level;
+  double t = 0.0;
+  for (const Dwell& d : a.dwells) {
+    c.x.push_back(t);
+    level.push_back(dph(d.input_rad_per_s));
+    t += d.duration_s;
+  }
+  c.add("dwell input rate", level, "points");
+  c.caption = "Each dwell holds the input at one level and tells locked from not; the brackets close on the edges.";
+  return c;
+}
+
 // --strategy adaptive: the dwell search of procedures/adaptive_edge_search.hpp, beside the gyro time the linear
 // sweep needs for the same +-2 % with the model-free reading (its exit lags the edge by the plateau (tau/k) S, so
 // S <= 2 % h k / tau: 250 T for the default +-2.5 h span).
-int run_adaptive_cli(const GyroConfig& config, const DeadbandOptions& opt, bool json) {
+int run_adaptive_cli(const GyroConfig& config, const DeadbandOptions& opt, bool json, const ReportOptions& report) {
   const AdaptiveSearchResult a = run_adaptive_search(config, opt);
   const double half = 0.5 * (a.upper_rad_per_s - a.lower_rad_per_s);
   const double span = std::abs(opt.to_rad_per_s - opt.from_rad_per_s);
@@ -149,6 +171,8 @@ int run_adaptive_cli(const GyroConfig& config, const DeadbandOptions& opt, bool 
                       {"reset_after_s", d.reset_after_s}, {"purpose", d.purpose}});
   }
   j["dwells"] = dwells;
+  write_command_report(report, "deadband", "foglab deadband: " + config.name + ", injected method, adaptive edge search",
+                       config_to_json(config), j, {adaptive_dwell_chart(a)});
   if (json) {
     print_json(j);
     return 0;
@@ -165,6 +189,7 @@ int run_adaptive_cli(const GyroConfig& config, const DeadbandOptions& opt, bool 
 
 int run_deadband_cli(const DeadbandCliOptions& o) {
   const GyroConfig config = load_gyro(o.common);
+  check_report_option(o.report);
   const DerivedQuantities d = derive(config);
   DeadbandOptions opt;
   opt.method = o.method == "turntable" ? DeadbandMethod::kTurntable : DeadbandMethod::kInjected;
@@ -197,10 +222,16 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   if (o.strategy == "adaptive") {
     if (opt.method != DeadbandMethod::kInjected) throw InputError("--strategy adaptive: needs --method injected");
     if (opt.sample_engine) throw InputError("--strategy adaptive: runs on the phase engine only (--engine phase)");
-    return run_adaptive_cli(config, opt, o.common.json);
+    return run_adaptive_cli(config, opt, o.common.json, o.report);
   }
+  const std::unique_ptr<Progress> progress = make_command_progress("deadband", 0.0, "gyro s", o.common, o.report);
+  if (progress) opt.progress = [&progress](double done_s, double total_s) { progress->update(done_s, total_s); };
   const DeadbandResult r = run_deadband(config, opt);
+  if (progress) progress->finish();
   const nlohmann::ordered_json j = to_json(config, r, opt, o.points);
+  write_command_report(o.report, "deadband",
+                       fmt::format("foglab deadband: {}, {} method", config.name, j["method"].get<std::string>()),
+                       config_to_json(config), j, sweep_charts(config, r));
   if (o.common.json) {
     print_json(j);
     return 0;
@@ -249,6 +280,7 @@ Command register_deadband(CLI::App& root) {
   auto o = std::make_shared<DeadbandCliOptions>();
   CLI::App* app = root.add_subcommand("deadband", "measure the dead band: simulated-rate self-test or turntable");
   add_gyro_options(*app, o->common);
+  add_report_options(*app, o->report);
   app->add_option("--method", o->method, "injected | turntable")->check(CLI::IsMember({"injected", "turntable"}));
   app->add_option("--from", o->from, "injected rate at the start of the sweep (deg/h unless suffixed)");
   app->add_option("--to", o->to, "injected rate at the end of the sweep");

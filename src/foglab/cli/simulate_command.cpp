@@ -8,6 +8,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/report_options.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
@@ -17,12 +18,14 @@
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/sample_engine.hpp"
+#include "foglab/report/simulate_charts.hpp"
 
 namespace foglab::cli {
 namespace {
 
 struct SimulateOptions {
   CommonOptions common;
+  ReportOptions report;
   std::string rate = "0";
   std::string duration = "10";
   std::string engine = "phase";
@@ -30,9 +33,10 @@ struct SimulateOptions {
 };
 
 // Runs either engine (PhaseEngine, SampleEngine: the same interface) for `steps` transit times, writing the trace;
-// returns whether it was locked over the last half.
+// returns whether it was locked over the last half. Each output sample also feeds the report's charts, and every
+// 64th the progress line (when given).
 template <class Engine>
-bool run_engine(Engine& engine, std::int64_t steps, TraceWriter* trace) {
+bool run_engine(Engine& engine, std::int64_t steps, TraceWriter* trace, SimulateCharts* charts, Progress* progress) {
   LockDetector lock;
   const std::int64_t outputs = steps / engine.steps_per_output();
   const std::int64_t half = steps / 2;
@@ -50,6 +54,8 @@ bool run_engine(Engine& engine, std::int64_t steps, TraceWriter* trace) {
                             static_cast<double>(s.resets)};
       trace->write_row(row);
     }
+    if (charts) charts->add(s);
+    if (progress && (i & 63) == 0) progress->update(s.time_s);
   }
   if (!lock_started) {
     engine.advance(half - engine.steps());
@@ -73,6 +79,7 @@ int run_simulate(const SimulateOptions& o) {
   }
   const auto steps = static_cast<std::int64_t>(std::llround(duration / d.tau_s));
   if (steps < 1) throw InputError("--duration: shorter than one transit time");
+  check_report_option(o.report);
 
   std::unique_ptr<TraceWriter> trace;
   if (!o.out.empty()) {
@@ -80,21 +87,28 @@ int run_simulate(const SimulateOptions& o) {
                                       {"resets", true}});
   }
 
+  std::unique_ptr<SimulateCharts> charts;
+  if (!o.report.path.empty()) {
+    charts = std::make_unique<SimulateCharts>(steps / d.steps_per_output, static_cast<double>(steps) * d.tau_s);
+  }
+  const std::unique_ptr<Progress> progress =
+      make_command_progress("simulate", static_cast<double>(steps) * d.tau_s, "gyro s", o.common, o.report);
   double unwrapped_ramp_rad = 0.0;
   std::int64_t resets = 0;
   bool locked = false;
   if (o.engine == "sample") {
     SampleEngine engine(config, std::make_shared<ConstantRate>(applied));
-    locked = run_engine(engine, steps, trace.get());
+    locked = run_engine(engine, steps, trace.get(), charts.get(), progress.get());
     unwrapped_ramp_rad = engine.unwrapped_ramp_rad();
     resets = engine.total_resets();
   } else {
     PhaseEngine engine(config, std::make_shared<ConstantRate>(applied));
-    locked = run_engine(engine, steps, trace.get());
+    locked = run_engine(engine, steps, trace.get(), charts.get(), progress.get());
     unwrapped_ramp_rad = engine.unwrapped_ramp_rad();
     resets = engine.total_resets();
   }
 
+  if (progress) progress->finish();
   const double mean_rate = -unwrapped_ramp_rad / (static_cast<double>(steps) * d.sagnac_scale_s);
   const double theory = measured_phase_rad(config, input * d.sagnac_scale_s) / d.sagnac_scale_s;
 
@@ -111,6 +125,12 @@ int run_simulate(const SimulateOptions& o) {
   j["seed"] = config.noise.seed;
   if (o.engine == "sample") j["crosstalk_source"] = std::string(enum_to_name(config.crosstalk.source));
   if (!o.out.empty()) j["out"] = o.out;
+  if (charts) {
+    write_command_report(o.report, "simulate",
+                         fmt::format("foglab simulate: {}, {:.6g} deg/h applied, {} engine", config.name,
+                                     j["applied_rate_deg_per_h"].get<double>(), o.engine),
+                         config_to_json(config), j, charts->charts());
+  }
   if (o.common.json) {
     print_json(j);
   } else {
@@ -135,6 +155,7 @@ Command register_simulate(CLI::App& root) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* app = root.add_subcommand("simulate", "constant-rate closed-loop run");
   add_gyro_options(*app, o->common);
+  add_report_options(*app, o->report);
   app->add_option("--rate", o->rate, "applied rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->type_name("R");
   app->add_option("--duration", o->duration, "run length (s unless suffixed: ms, min, h)")->type_name("T");
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));

@@ -142,6 +142,7 @@ SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions&
       rec.resets.push_back(sum_resets);
       sum_in = sum_out = 0.0;
       sum_resets = 0;
+      if (o.progress) o.progress(s.time_s, duration);
     }
   }
   if (trace) trace->close();

@@ -10,6 +10,7 @@
 // The turntable also reports the paper's eq. 10 reading Omega_e cos(lat) sin(alpha), alpha = W T_zero / 2.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -38,6 +39,8 @@ struct DeadbandOptions {
   // analysis blocks (0: automatic) and an optional trace of the engine's output samples
   double block_s = 0.0;
   std::string trace_path;
+  // Called once per analysis block of the recording with the gyro time done and the sweep's total (s); may be empty.
+  std::function<void(double done_s, double total_s)> progress;
 };
 
 struct DeadbandResult {

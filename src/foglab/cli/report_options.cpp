@@ -1,0 +1,33 @@
+#include "foglab/cli/report_options.hpp"
+
+namespace foglab::cli {
+
+void add_report_options(CLI::App& app, ReportOptions& o) {
+  app.add_option("--report", o.path, "write a self-contained HTML report (charts and every reported number)")
+      ->type_name("FILE.html");
+  app.add_flag("--progress", o.progress, "progress on stderr even with --json or when stderr is not a terminal");
+}
+
+void check_report_option(const ReportOptions& o) {
+  if (!o.path.empty()) check_report_path(o.path);
+}
+
+std::unique_ptr<Progress> make_command_progress(const std::string& command, double total, const std::string& unit,
+                                                const CommonOptions& common, const ReportOptions& report) {
+  return make_progress("foglab " + command, total, unit, report.progress, common.quiet, common.json);
+}
+
+void write_command_report(const ReportOptions& o, const std::string& command, const std::string& title,
+                          nlohmann::ordered_json config, const nlohmann::ordered_json& result,
+                          std::vector<Chart> charts) {
+  if (o.path.empty()) return;
+  ReportPage page;
+  page.command = command;
+  page.title = title;
+  page.config = std::move(config);
+  page.result = result;
+  page.charts = std::move(charts);
+  write_report(o.path, page);
+}
+
+}  // namespace foglab::cli

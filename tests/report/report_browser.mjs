@@ -1,0 +1,151 @@
+// Browser test of one foglab HTML report: node report_browser.mjs CASE FOGLAB SOURCE_DIR WORK_DIR
+// Runs `foglab <command> ... --json --report WORK/CASE.html`, opens the page in chromium (headless, through
+// playwright-core; FOGLAB_CHROMIUM, default /usr/bin/chromium) and checks:
+//  - no console error, no page error, and no request but the page's own file (any other is recorded and aborted);
+//  - every chart is drawn: its canvas holds pixels of its series' colours (a blank or axes-only canvas has none);
+//  - the page's numbers are the run's: the JSON embedded in the page equals the --json output, and every scalar of
+//    it (arrays of up to 64 values included) stands in the page's table with the same value, read back from the
+//    DOM text (a double shown by JS's shortest round-trip form reads back to the same double).
+// A screenshot of the page is left in WORK/CASE.png.
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, rmSync } from 'node:fs';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { isDeepStrictEqual } from 'node:util';
+import { chromium } from 'playwright-core';
+
+const [caseName, foglab, source, work] = process.argv.slice(2);
+if (!work) {
+  console.error('usage: node report_browser.mjs CASE FOGLAB SOURCE_DIR WORK_DIR');
+  process.exit(2);
+}
+mkdirSync(work, { recursive: true });
+const gyro = join(source, 'examples/chen2020.toml');
+const html = join(work, caseName + '.html');
+const sweepLog = join(work, caseName + '-sweep.csv');
+
+function runFoglab(args) {
+  return execFileSync(foglab, args, { cwd: source, encoding: 'utf8', maxBuffer: 1 << 28 });
+}
+
+// Each case: the command whose report is checked, after any runs it needs first. Fast configurations: the paper's
+// gyro's injected sweep (2400 s of gyro time, ~2 s), short constant-rate runs, the phase engine's e(R).
+const cases = {
+  deadband: () => ['deadband', gyro, '--method', 'injected'],
+  simulate: () => ['simulate', gyro, '--rate', '0.2', '--duration', '400'],
+  characterize: () => ['characterize', gyro, '--engine', 'phase', '--points', '32'],
+  allan: () => ['allan', join(source, 'data/kvh1750_static.jsonl'), '--rate-col', 'wx,wy', '--units', 'deg/s',
+                '--rate-hz', '250'],
+  analyze: () => {
+    runFoglab(['deadband', gyro, '--method', 'injected', '--sweep-rate', '0.0006', '--no-points', '--out', sweepLog,
+               '--json']);
+    return ['analyze', sweepLog, '--gyro', gyro];
+  },
+  'analyze-log': () => {
+    runFoglab(['deadband', gyro, '--method', 'injected', '--sweep-rate', '0.0006', '--no-points', '--out', sweepLog,
+               '--json']);
+    return ['analyze', sweepLog];
+  },
+};
+if (!cases[caseName]) {
+  console.error(`unknown case '${caseName}' (cases: ${Object.keys(cases).join(', ')})`);
+  process.exit(2);
+}
+
+const failures = [];
+const check = (ok, what) => { if (!ok) failures.push(what); };
+
+rmSync(html, { force: true });
+const args = cases[caseName]();
+const result = JSON.parse(runFoglab([...args, '--json', '--report', html]));
+
+const browser = await chromium.launch({
+  executablePath: process.env.FOGLAB_CHROMIUM || '/usr/bin/chromium',
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+let shown;
+try {
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 } });
+  const pageUrl = pathToFileURL(html).href;
+  const requests = [];
+  await context.route('**/*', (route) => {
+    const url = route.request().url();
+    if (url === pageUrl) return route.continue();
+    requests.push(url);
+    return route.abort();
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push('console: ' + m.text()); });
+  page.on('pageerror', (e) => errors.push('page error: ' + e.message));
+  page.on('request', (r) => { if (r.url() !== pageUrl) requests.push(r.url()); });
+  await page.goto(pageUrl, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.foglabReport && window.foglabReport.ready, null, { timeout: 10000 });
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+
+  shown = await page.evaluate(() => {
+    const hex = (c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16));
+    const charts = window.foglabReport.charts.map((c) => {
+      const canvas = document.querySelector('#chart-' + CSS.escape(c.id) + ' canvas');
+      if (!canvas) return { id: c.id, pixels: [] };
+      const img = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      const pixels = c.colors.map((color) => {
+        const [r, g, b] = hex(color);
+        let n = 0;
+        for (let i = 0; i < img.length; i += 4) {
+          if (img[i + 3] > 200 && Math.abs(img[i] - r) < 24 && Math.abs(img[i + 1] - g) < 24 &&
+              Math.abs(img[i + 2] - b) < 24) ++n;
+        }
+        return n;
+      });
+      return { id: c.id, pixels };
+    });
+    const keyed = {};
+    for (const e of document.querySelectorAll('[data-key]')) keyed[e.getAttribute('data-key')] = e.textContent;
+    const data = JSON.parse(document.getElementById('foglab-data').textContent);
+    return { charts, keyed, data, seed: document.getElementById('foglab-seed').textContent };
+  });
+  await page.screenshot({ path: join(work, caseName + '.png'), fullPage: true });
+  await context.close();
+  check(errors.length === 0, 'console errors: ' + errors.join(' | '));
+  check(requests.length === 0, 'network requests: ' + [...new Set(requests)].join(', '));
+} finally {
+  await browser.close();
+}
+
+// Charts: each drawn, with at least 30 pixels in the colour of its first series (a line or a few points).
+check(shown.charts.length >= 1, 'no chart');
+for (const c of shown.charts) {
+  check(c.pixels.length > 0 && c.pixels[0] >= 30, `chart ${c.id}: series pixels ${JSON.stringify(c.pixels)}`);
+}
+// Numbers: the embedded result is the --json object, and each scalar is on the page as the same value.
+check(isDeepStrictEqual(shown.data.result, result), 'the page\'s embedded JSON differs from the --json output');
+const leaves = [];
+const walk = (v, path) => {
+  if (v === null || typeof v !== 'object') leaves.push([path, v]);
+  else if (Array.isArray(v)) { if (v.length <= 64) v.forEach((x, i) => walk(x, `${path}[${i}]`)); }
+  else for (const [k, x] of Object.entries(v)) walk(x, path ? `${path}.${k}` : k);
+};
+walk(result, '');
+let numbers = 0;
+for (const [path, value] of leaves) {
+  const text = shown.keyed[path];
+  if (text === undefined) { failures.push(`${path}: not on the page`); continue; }
+  if (typeof value === 'number') {
+    ++numbers;
+    check(Number(text) === value, `${path}: page ${text}, --json ${value}`);
+  } else {
+    check(text === String(value), `${path}: page '${text}', --json '${value}'`);
+  }
+}
+check(numbers >= 5, `only ${numbers} numbers compared`);
+check(Object.keys(shown.keyed).length === leaves.length, 'the page shows values the --json output does not hold');
+if (result.seed !== undefined) check(shown.seed === String(result.seed), `seed on the page ${shown.seed}`);
+
+if (failures.length) {
+  for (const f of failures) console.error(`report_browser ${caseName}: FAIL ${f}`);
+  process.exit(1);
+}
+console.log(`report_browser ${caseName}: ok (${shown.charts.length} charts drawn, ${numbers} numbers equal to ` +
+            `--json, no console error, no network request)`);
