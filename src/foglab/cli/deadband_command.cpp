@@ -126,11 +126,9 @@ nlohmann::ordered_json to_json(const GyroConfig& c, const DeadbandResult& r, con
 
 // The adaptive search's dwells: the input level of each against the gyro time at its start.
 Chart adaptive_dwell_chart(const AdaptiveSearchResult& a) {
-  Chart c;
-  c.id = "dwells";
-  c.title = "Dwell levels of the adaptive edge search";
-  c.x_label = "gyro time at the dwell's start (s)";
-  c.y_label = "input rate (deg/h)";
+  Chart c =
+      make_chart("dwells", "Dwell levels of the adaptive edge search", "gyro time at the dwell's start (s)",
+                 "input rate (deg/h)");
   std::vector<double> level;
   double t = 0.0;
   for (const Dwell& d : a.dwells) {
@@ -171,7 +169,8 @@ int run_adaptive_cli(const GyroConfig& config, const DeadbandOptions& opt, bool 
                       {"reset_after_s", d.reset_after_s}, {"purpose", d.purpose}});
   }
   j["dwells"] = dwells;
-  write_command_report(report, "deadband", "foglab deadband: " + config.name + ", injected method, adaptive edge search",
+  write_command_report(report, "deadband",
+                       "foglab deadband: " + config.name + ", injected method, adaptive edge search",
                        config_to_json(config), j, {adaptive_dwell_chart(a)});
   if (json) {
     print_json(j);

@@ -8,11 +8,7 @@ Chart allan_chart(const std::string& column, std::span<const AllanPoint> curve, 
                   double confidence) {
   static constexpr const char* kNames[kNoiseTerms] = {"quantization", "angle random walk", "bias instability",
                                                       "rate random walk", "rate ramp"};
-  Chart c;
-  c.id = "allan-" + column;
-  c.title = "Allan deviation of '" + column + "'";
-  c.x_label = "tau (s)";
-  c.y_label = "Allan deviation (deg/h)";
+  Chart c = make_chart("allan-" + column, "Allan deviation of '" + column + "'", "tau (s)", "Allan deviation (deg/h)");
   c.log_x = true;
   c.log_y = true;
   std::vector<double> dev, lo, hi;
@@ -48,11 +44,9 @@ Chart allan_chart(const std::string& column, std::span<const AllanPoint> curve, 
 
 Chart error_curve_chart(std::span<const double> ramp_phase_rad, std::span<const double> error_rad,
                         const std::string& engine) {
-  Chart c;
-  c.id = "error-curve";
-  c.title = "Open-loop error e(R) against the ramp phase (" + engine + " engine)";
-  c.x_label = "ramp phase R (rad)";
-  c.y_label = "demodulated error e (rad)";
+  Chart c =
+      make_chart("error-curve", "Open-loop error e(R) against the ramp phase (" + engine + " engine)",
+                 "ramp phase R (rad)", "demodulated error e (rad)");
   c.x.assign(ramp_phase_rad.begin(), ramp_phase_rad.end());
   c.add("e(R)", std::vector<double>(error_rad.begin(), error_rad.end()), "points");
   c.add("e(R), joined", std::vector<double>(error_rad.begin(), error_rad.end()), "line");

@@ -54,7 +54,8 @@ nlohmann::ordered_json chart_json(const Chart& c) {
   j["series"] = series;
   nlohmann::ordered_json shades = nlohmann::ordered_json::array();
   for (const ChartShade& s : c.shades) {
-    if (std::isfinite(s.from) && std::isfinite(s.to)) shades.push_back({{"from", s.from}, {"to", s.to}, {"label", s.label}});
+    if (!std::isfinite(s.from) || !std::isfinite(s.to)) continue;
+    shades.push_back({{"from", s.from}, {"to", s.to}, {"label", s.label}});
   }
   j["shades"] = shades;
   return j;
@@ -105,6 +106,15 @@ ChartSeries& Chart::add(std::string label, const DecimatedSeries& d, std::string
     s.max = d.max;
   }
   return s;
+}
+
+Chart make_chart(std::string id, std::string title, std::string x_label, std::string y_label) {
+  Chart c;
+  c.id = std::move(id);
+  c.title = std::move(title);
+  c.x_label = std::move(x_label);
+  c.y_label = std::move(y_label);
+  return c;
 }
 
 void sort_by_x(Chart& c) {

@@ -52,6 +52,9 @@ struct Chart {
   ChartSeries& add(std::string label, const DecimatedSeries& d, std::string style = "line", int axis = 0);
 };
 
+// A chart with its identity and axis labels; data, shades and caption are added to it.
+Chart make_chart(std::string id, std::string title, std::string x_label, std::string y_label);
+
 // Orders the chart's points by x (uPlot's aligned data wants x ascending), every series permuted alike.
 void sort_by_x(Chart& chart);
 

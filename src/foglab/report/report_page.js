@@ -22,6 +22,15 @@
     return String(v);  // numbers: the shortest text that reads back as the same double
   }
   const isScalar = (v) => v === null || typeof v !== 'object';
+  // Axis ticks that stay readable at any scale (e(R) is ~1e-6 rad): plain up to 6 digits, else exponential.
+  function tick(v) {
+    if (v === null || v === undefined) return '';
+    const a = Math.abs(v);
+    if (a === 0) return '0';
+    if (a >= 1e-3 && a < 1e6) return String(+v.toPrecision(6));
+    return v.toExponential(2).replace(/\.?0+e/, 'e');
+  }
+  const ticks = (u, splits) => splits.map(tick);
 
   // Rows of [path, value] for every scalar; arrays of scalars up to MAX_INLINE_ARRAY long, else one summary row.
   function flatten(value, path, rows) {
@@ -87,10 +96,10 @@
       }
     });
     const y2 = c.series.some((s) => s.axis === 1);
-    const axes = [{label: c.x_label}, {label: c.y_label}];
+    const axes = [{label: c.x_label, values: ticks}, {label: c.y_label, values: ticks, size: 70}];
     const scales = {x: {time: false, distr: c.log_x ? 3 : 1}, y: {distr: c.log_y ? 3 : 1}};
     if (y2) {
-      axes.push({label: c.y2_label, scale: 'y2', side: 1, grid: {show: false}});
+      axes.push({label: c.y2_label, scale: 'y2', side: 1, grid: {show: false}, values: ticks, size: 70});
       scales.y2 = {distr: 1};
     }
     const shade = (u) => {

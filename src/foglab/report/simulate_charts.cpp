@@ -9,7 +9,8 @@
 namespace foglab {
 
 SimulateCharts::SimulateCharts(std::int64_t outputs, double duration_s)
-    : output_(static_cast<std::size_t>(outputs), kReportMaxPoints), input_(static_cast<std::size_t>(outputs), kReportMaxPoints),
+    : output_(static_cast<std::size_t>(outputs), kReportMaxPoints),
+      input_(static_cast<std::size_t>(outputs), kReportMaxPoints),
       half_s_(0.5 * duration_s) {}
 
 void SimulateCharts::add(const OutputSample& s) {
@@ -50,11 +51,7 @@ void SimulateCharts::add(const OutputSample& s) {
 std::vector<Chart> SimulateCharts::charts() {
   const DecimatedSeries out = output_.finish();
   const DecimatedSeries in = input_.finish();
-  Chart run;
-  run.id = "output-time";
-  run.title = "Output rate over the run";
-  run.x_label = "time (s)";
-  run.y_label = "rate (deg/h)";
+  Chart run = make_chart("output-time", "Output rate over the run", "time (s)", "rate (deg/h)");
   run.x = out.x;
   run.add("input rate (applied + earth)", in);
   run.add("gyro output", out);
@@ -62,11 +59,9 @@ std::vector<Chart> SimulateCharts::charts() {
                                              "thin lines and the band their min and max.", out.bucket)
                                : "Every output sample shown.";
 
-  Chart saw;
-  saw.id = "sawtooth";
-  saw.title = "Output sawtooth and ramp with its resets, a few reset periods (Fig. 2)";
-  saw.x_label = "time (s)";
-  saw.y_label = "output (deg/h)";
+  Chart saw =
+      make_chart("sawtooth", "Output sawtooth and ramp with its resets, a few reset periods (Fig. 2)", "time (s)",
+                 "output (deg/h)");
   saw.y2_label = "ramp phase R (rad)";
   std::vector<double> time, output, ramp, resets;
   std::int64_t count = 0;

@@ -28,11 +28,7 @@ std::vector<Chart> two_charts(std::span<const double> time_s, std::span<const do
   DecimatedSeries mod;
   if (has_model) mod = decimate_envelope(time_s, model, kReportMaxPoints);
 
-  Chart t;
-  t.id = "sweep-time";
-  t.title = "Output and applied rate against time (Fig. 6a)";
-  t.x_label = "time (s)";
-  t.y_label = "rate (deg/h)";
+  Chart t = make_chart("sweep-time", "Output and applied rate against time (Fig. 6a)", "time (s)", "rate (deg/h)");
   t.x = out.x;
   t.add("applied (input) rate", in);
   t.add("gyro output (" + what + ")", out);
@@ -42,11 +38,9 @@ std::vector<Chart> two_charts(std::span<const double> time_s, std::span<const do
                                    what + ", the thin lines and the band their min and max."
                              : "Every " + what + " shown.";
 
-  Chart r;
-  r.id = "sweep-rate";
-  r.title = "Output against applied rate, dead band shaded (Fig. 6b)";
-  r.x_label = "applied (input) rate (deg/h)";
-  r.y_label = "output (deg/h)";
+  Chart r =
+      make_chart("sweep-rate", "Output against applied rate, dead band shaded (Fig. 6b)",
+                 "applied (input) rate (deg/h)", "output (deg/h)");
   r.x = in.y;
   r.add("gyro output (" + what + ")", out, "points");
   r.add("output = input", in.y, "dashed");
@@ -75,7 +69,9 @@ std::vector<Chart> sweep_charts(const GyroConfig& config, const DeadbandResult& 
     }
   }
   std::optional<std::pair<double, double>> band;
-  if (r.source != "none") band = {{rad_per_s_to_deg_per_h(r.lower_rad_per_s), rad_per_s_to_deg_per_h(r.upper_rad_per_s)}};
+  if (r.source != "none") {
+    band = {{rad_per_s_to_deg_per_h(r.lower_rad_per_s), rad_per_s_to_deg_per_h(r.upper_rad_per_s)}};
+  }
   std::optional<std::pair<double, double>> zero_time;
   if (r.raw.found) zero_time = {{r.raw.start_s, r.raw.end_s}};
   return two_charts(rec.time_s, in, out, model, "block means", band, zero_time);
@@ -85,11 +81,9 @@ std::vector<Chart> log_sweep_charts(const LogSweep& s) {
   std::vector<Chart> charts =
       two_charts(s.time_s, s.applied_deg_per_h, s.output_deg_per_h, s.model_deg_per_h, "samples", s.band_deg_per_h,
                  s.zero_output_time_s);
-  Chart b;
-  b.id = "block-averages";
-  b.title = "Block averages: output against applied rate";
-  b.x_label = "applied rate (deg/h)";
-  b.y_label = "output (deg/h)";
+  Chart b =
+      make_chart("block-averages", "Block averages: output against applied rate", "applied rate (deg/h)",
+                 "output (deg/h)");
   std::vector<double> out, lo, hi;
   for (const Block& k : s.blocks) {
     b.x.push_back(k.applied);
