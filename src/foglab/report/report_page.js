@@ -86,12 +86,14 @@
       data.push(s.y);
       series.push(opts);
       if (s.min) {
-        const lo = data.length;
-        data.push(s.min);
-        series.push({label: s.label + ' (' + s.min_label + ')', stroke: fade(color, 0.55), width: 1, scale: scale, points: {show: false}});
-        const hi = data.length;
-        data.push(s.max);
-        series.push({label: s.label + ' (' + s.max_label + ')', stroke: fade(color, 0.55), width: 1, scale: scale, points: {show: false}});
+        const edge = (values, name) => {
+          data.push(values);
+          series.push({label: s.label + ' (' + name + ')', stroke: fade(color, 0.55), width: 1, scale: scale,
+                       points: {show: false}});
+          return data.length - 1;
+        };
+        const lo = edge(s.min, s.min_label);
+        const hi = edge(s.max, s.max_label);
         bands.push({series: [hi, lo], fill: fade(color, 0.18)});
       }
     });
