@@ -19,9 +19,10 @@ foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_te
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/swept_fit.cpp
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
-                 DEPS foglab::loop foglab::io Eigen3::Eigen)
+                 procedures/suppression_evaluation.cpp
+                 DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
-                 cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp
+                 cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp cli/suppression_command.cpp
                  DEPS foglab::loop foglab::io foglab::analysis foglab::procedures CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(foglab cli/main.cpp)

@@ -21,5 +21,6 @@ Command register_characterize(CLI::App& root);
 Command register_deadband(CLI::App& root);
 Command register_allan(CLI::App& root);
 Command register_analyze(CLI::App& root);
+Command register_suppression(CLI::App& root);
 
 }  // namespace foglab::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
       foglab::cli::register_deadband(app),
       foglab::cli::register_allan(app),
       foglab::cli::register_analyze(app),
+      foglab::cli::register_suppression(app),
   };
   if (argc > 1 && argv[1][0] != '-') {
     const std::string name = argv[1];

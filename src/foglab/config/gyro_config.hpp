@@ -18,6 +18,8 @@ enum class CrosstalkModel { kNone, kLinear, kSine, kTable, kCircuit };
 enum class CrosstalkSource { kFeedback, kDrive };
 enum class DacWrap { kRamp, kTotal };
 enum class Modulation { kSquare, kFourState, kRandomWalk };
+enum class SuppressionMethod { kNone, kRandomWalkModulation, kPhaseJumps, kZeroMean2Pi, kRandomDither };
+enum class DitherKind { kRandom, kPeriodic };
 
 inline constexpr std::array kRampResetNames{std::pair{std::string_view("wrap"), RampReset::kWrap},
                                             std::pair{std::string_view("centered"), RampReset::kCentered},
@@ -36,11 +38,22 @@ inline constexpr std::array kModulationNames{std::pair{std::string_view("square"
                                              std::pair{std::string_view("four-state"), Modulation::kFourState},
                                              std::pair{std::string_view("random-walk"), Modulation::kRandomWalk}};
 
+inline constexpr std::array kSuppressionMethodNames{
+    std::pair{std::string_view("none"), SuppressionMethod::kNone},
+    std::pair{std::string_view("random-walk-modulation"), SuppressionMethod::kRandomWalkModulation},
+    std::pair{std::string_view("phase-jumps"), SuppressionMethod::kPhaseJumps},
+    std::pair{std::string_view("zero-mean-2pi"), SuppressionMethod::kZeroMean2Pi},
+    std::pair{std::string_view("random-dither"), SuppressionMethod::kRandomDither}};
+inline constexpr std::array kDitherKindNames{std::pair{std::string_view("random"), DitherKind::kRandom},
+                                             std::pair{std::string_view("periodic"), DitherKind::kPeriodic}};
+
 constexpr EnumNames<RampReset> enum_names(RampReset) { return kRampResetNames; }
 constexpr EnumNames<CrosstalkModel> enum_names(CrosstalkModel) { return kCrosstalkModelNames; }
 constexpr EnumNames<CrosstalkSource> enum_names(CrosstalkSource) { return kCrosstalkSourceNames; }
 constexpr EnumNames<DacWrap> enum_names(DacWrap) { return kDacWrapNames; }
 constexpr EnumNames<Modulation> enum_names(Modulation) { return kModulationNames; }
+constexpr EnumNames<SuppressionMethod> enum_names(SuppressionMethod) { return kSuppressionMethodNames; }
+constexpr EnumNames<DitherKind> enum_names(DitherKind) { return kDitherKindNames; }
 
 struct OpticsParams {
   static constexpr std::string_view kSection = "optics";
@@ -240,6 +253,45 @@ struct InjectorParams {
   }
 };
 
+// Dead-band suppression (PHYSICS.md section 9), one method at a time; loop/suppression.hpp states the maths.
+//  - random-walk-modulation: the sample engine's random-walk modulation (sample.modulation = "random-walk");
+//    the phase engine has no modulation and rejects it.
+//  - phase-jumps: every jump_interval_s the ramp register is reloaded with a uniform random phase (a random jump
+//    modulo 2 pi); the demodulator blanks the next slot and the jump stays out of the rate register and output.
+//  - zero-mean-2pi: one extra DAC bit; the DAC outputs the ramp x in [0, 2 pi) or x - 2 pi, the latter with
+//    probability x / 2 pi, drawn every transit time.
+//  - random-dither: a phase step D_n per transit time added to the ramp register and taken out of the demodulated
+//    error (the FPGA knows it), so the ramp moves without the loop seeing a rate: dither = "random" draws D_n
+//    uniform in [-A, A]; "periodic" is D_n = A sin(2 pi f t_n), which leaves dynamic lock zones.
+struct SuppressionParams {
+  static constexpr std::string_view kSection = "suppression";
+  SuppressionMethod method = SuppressionMethod::kNone;
+  double jump_interval_s = 1e-3;
+  double dither_amplitude_rad = 0.5;
+  DitherKind dither = DitherKind::kRandom;
+  double dither_frequency_hz = 100.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("method", method, {.doc = "none | random-walk-modulation | phase-jumps | zero-mean-2pi | random-dither"});
+    v("jump_interval_s", jump_interval_s,
+      {.doc = "phase-jumps: T_j, time between random ramp jumps (at least 2 transit times)", .unit = "s",
+       .min = 0.0, .max = 1e4, .min_open = true});
+    // |D| < pi keeps the ramp's step s + D below 2 pi, as the ramp register needs.
+    v("dither_amplitude_rad", dither_amplitude_rad,
+      {.doc = "random-dither: A, the dither phase step per transit time (|D_n| <= A)", .unit = "rad", .min = 0.0,
+       .max = 3.0, .min_open = true});
+    v("dither", dither, {.doc = "random-dither: random (D_n uniform in [-A, A]) | periodic (A sin(2 pi f t))"});
+    v("dither_frequency_hz", dither_frequency_hz,
+      {.doc = "random-dither, periodic: dither frequency f", .unit = "Hz", .min = 0.0, .max = 1e7, .min_open = true});
+  }
+};
+
+// The modulation the sample engine runs: random-walk when [suppression] selects it, else sample.modulation.
+inline Modulation effective_modulation(Modulation configured, SuppressionMethod method) {
+  return method == SuppressionMethod::kRandomWalkModulation ? Modulation::kRandomWalk : configured;
+}
+
 // A crosstalk table as loaded from its CSV: e(R) sampled over one ramp period [0, 2 pi), sorted by phase.
 struct CrosstalkTableData {
   std::vector<double> ramp_phase_rad;
@@ -256,6 +308,7 @@ struct GyroConfig {
   MountParams mount;
   SampleParams sample;
   InjectorParams injector;
+  SuppressionParams suppression;
 
   std::string source_file;          // the TOML file it came from ("" when built in code)
   CrosstalkTableData table_data;    // loaded when crosstalk.model == table
@@ -271,6 +324,7 @@ struct GyroConfig {
     f(mount);
     f(sample);
     f(injector);
+    f(suppression);
   }
 };
 

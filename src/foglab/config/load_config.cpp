@@ -175,6 +175,12 @@ void validate_config(const GyroConfig& config) {
     throw InputError(located_message(f, 0, "sample.skip_samples",
                                      "must be less than half of sample.samples_per_tau (each tau holds two slots)"));
   }
+  if (config.suppression.method == SuppressionMethod::kRandomWalkModulation &&
+      config.sample.modulation == Modulation::kFourState) {
+    throw InputError(located_message(f, 0, "suppression.method",
+                                     "random-walk-modulation replaces sample.modulation, which is \"four-state\": "
+                                     "choose one"));
+  }
   if (config.crosstalk.model == CrosstalkModel::kTable && config.table_data.error_rad.size() < 2) {
     throw InputError(located_message(f, 0, "crosstalk.table", "a table needs at least two rows"));
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <type_traits>
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
@@ -22,11 +23,61 @@ PhaseEngine::Ramp make_ramp(const GyroConfig& c) {
 
 // The engine's registers hold |phi_s| up to 16 pi per transit time (the closed loop itself is unambiguous only
 // below pi); beyond that the input is no rate a gyro can see.
+// Calls f with std::true_type or std::false_type: a run-time flag as a template argument, once per block.
+template <class F>
+void with_flag(bool flag, F&& f) {
+  if (flag) f(std::true_type{});
+  else f(std::false_type{});
+}
+
+template <class F>
+void with_suppression(SuppressionKind kind, F&& f) {
+  switch (kind) {
+    case SuppressionKind::kNone: return f(std::integral_constant<SuppressionKind, SuppressionKind::kNone>{});
+    case SuppressionKind::kJumps: return f(std::integral_constant<SuppressionKind, SuppressionKind::kJumps>{});
+    case SuppressionKind::kZeroMean: return f(std::integral_constant<SuppressionKind, SuppressionKind::kZeroMean>{});
+    case SuppressionKind::kDither: return f(std::integral_constant<SuppressionKind, SuppressionKind::kDither>{});
+  }
+}
+
 void check_phase(double phi_s_rad) {
   if (!(std::abs(phi_s_rad) <= 16.0 * kPi)) {
     throw InputError("the input rate's Sagnac phase (" + std::to_string(phi_s_rad) +
                      " rad per transit time) is beyond the phase engine's range of 16 pi");
   }
+}
+
+SuppressionKind suppression_kind(const GyroConfig& c) {
+  switch (c.suppression.method) {
+    case SuppressionMethod::kNone: return SuppressionKind::kNone;
+    case SuppressionMethod::kPhaseJumps: return SuppressionKind::kJumps;
+    case SuppressionMethod::kZeroMean2Pi: return SuppressionKind::kZeroMean;
+    case SuppressionMethod::kRandomDither: return SuppressionKind::kDither;
+    case SuppressionMethod::kRandomWalkModulation: break;
+  }
+  throw InputError(located_message(c.source_file, 0, "suppression.method",
+                                   "\"random-walk-modulation\" acts on the sample engine's modulation "
+                                   "(--engine sample); the phase engine has none"));
+}
+
+// zero-mean-2pi evaluates e over (-2 pi, 2 pi), whatever the architecture: the bipolar code range.
+CrosstalkCodeTable make_crosstalk_table(const GyroConfig& c, bool extend_for_injector) {
+  if (c.suppression.method != SuppressionMethod::kZeroMean2Pi || c.loop.ramp_reset == RampReset::kBipolar) {
+    return CrosstalkCodeTable(c, extend_for_injector);
+  }
+  GyroConfig bipolar = c;
+  bipolar.loop.ramp_reset = RampReset::kBipolar;
+  return CrosstalkCodeTable(bipolar, extend_for_injector);
+}
+
+std::int64_t jump_interval_steps(const GyroConfig& c, double tau_s) {
+  if (c.suppression.method != SuppressionMethod::kPhaseJumps) return 1;
+  const double j = std::round(c.suppression.jump_interval_s / tau_s);
+  if (!(j >= 2.0) || j > 1e15) {
+    throw InputError(located_message(c.source_file, 0, "suppression.jump_interval_s",
+                                     "must be at least two transit times (" + std::to_string(2.0 * tau_s) + " s)"));
+  }
+  return static_cast<std::int64_t>(j);
 }
 
 }  // namespace
@@ -38,10 +89,22 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
       ramp_(make_ramp(config)),
       dac_({config.loop.ramp_bits}),
       integrator_({config.loop.gain}),
-      crosstalk_(std::make_shared<const CrosstalkCodeTable>(
-          config, options.injected_rate != nullptr && config.crosstalk.source == CrosstalkSource::kDrive)),
+      crosstalk_(std::make_shared<const CrosstalkCodeTable>(make_crosstalk_table(
+          config, options.injected_rate != nullptr && config.crosstalk.source == CrosstalkSource::kDrive))),
       injected_(options.injected_rate),
       injector_dac_(config.loop.ramp_bits),
+      suppression_(suppression_kind(config)),
+      jumper_({.interval_steps = jump_interval_steps(config, derived_.tau_s),
+               .window_lo_units = config.loop.ramp_reset == RampReset::kWrap ? 0 : -kPiUnits,
+               .dac_bits = config.loop.ramp_bits,
+               .seed = static_cast<std::uint64_t>(config.noise.seed)}),
+      zero_mean_({.dac_bits = config.loop.ramp_bits, .seed = static_cast<std::uint64_t>(config.noise.seed)}),
+      dither_({.periodic = config.suppression.dither == DitherKind::kPeriodic,
+               .amplitude_rad = config.suppression.dither_amplitude_rad,
+               .frequency_hz = config.suppression.dither_frequency_hz,
+               .tau_s = derived_.tau_s,
+               .seed = static_cast<std::uint64_t>(config.noise.seed)}),
+      dither_buffer_(suppression_ == SuppressionKind::kDither ? kBlock : 0),
       rate_buffer_(kBlock),
       drive_buffer_(kBlock),
       noise_buffer_(kBlock) {
@@ -71,10 +134,10 @@ double PhaseEngine::ramp_phase_rad() const {
 
 double PhaseEngine::unwrapped_ramp_rad() const {
   const std::int64_t r = std::visit([](const auto& a) { return a.ramp; }, ramp_);
-  return units_to_phase(static_cast<int128>(r) + static_cast<int128>(net_resets_) * kTwoPiUnits);
+  return units_to_phase(static_cast<int128>(r) + static_cast<int128>(net_resets_) * kTwoPiUnits - suppression_units_);
 }
 
-template <bool kCrosstalk, bool kBuffered, bool kInject, class R>
+template <bool kCrosstalk, bool kBuffered, bool kInject, SuppressionKind kS, class R>
 void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   // Local copies keep the loop state in registers.
   R ramp = ramp_state;
@@ -96,9 +159,17 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   std::int64_t sum_s = 0;
   std::int64_t resets = 0;
   std::int64_t net = 0;
+  // Suppression state; each |move| is below 4 pi, so a block's sum fits in 64 bits.
+  PhaseJumper jumper = jumper_;
+  bool blank = blank_next_;
+  ZeroMean2Pi zero_mean = zero_mean_;
+  const std::int64_t* dither = dither_buffer_.data();
+  std::int64_t dither_previous = dither_previous_units_;
+  std::int64_t moved = 0;
   for (std::int64_t i = 0; i < count; ++i) {
     const std::int64_t code = ramp.code();
     std::int64_t d = dac.step(code);
+    if constexpr (kS == SuppressionKind::kDither) d -= dither_previous;
     if constexpr (kBuffered) {
       d += drive[i];
     } else {
@@ -106,6 +177,7 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
       slope_acc += slope_q;
     }
     std::int64_t xt_code = code;
+    if constexpr (kS == SuppressionKind::kZeroMean) xt_code = zero_mean.code(ramp.ramp);
     if constexpr (kInject) {
       const std::int64_t step = injector.step();
       injected_steps += step;
@@ -118,12 +190,37 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
       if (drive_xt) xt_code += j;
     }
     if constexpr (kCrosstalk) d += table[xt_code];
+    if constexpr (kS == SuppressionKind::kJumps) {
+      if (blank) d = 0;
+      blank = false;
+    }
     const std::int64_t s = integrator.step(d);
-    const std::int64_t jump = ramp.step(s);
+    std::int64_t ramp_step = s;
+    if constexpr (kS == SuppressionKind::kDither) {
+      dither_previous = dither[i];
+      ramp_step += dither_previous;
+      moved += dither_previous;
+    }
+    const std::int64_t jump = ramp.step(ramp_step);
     net += jump;
     resets += (jump != 0);
     sum_s += s;
+    if constexpr (kS == SuppressionKind::kJumps) {
+      if (jumper.due()) {
+        const std::int64_t r0 = jumper.reload(ramp.ramp);
+        moved += r0 - ramp.ramp;
+        ramp.ramp = r0;
+        blank = true;
+      }
+    }
   }
+  if constexpr (kS == SuppressionKind::kJumps) {
+    jumper_ = jumper;
+    blank_next_ = blank;
+  }
+  if constexpr (kS == SuppressionKind::kZeroMean) zero_mean_ = zero_mean;
+  if constexpr (kS == SuppressionKind::kDither) dither_previous_units_ = dither_previous;
+  suppression_units_ += moved;
   ramp_state = ramp;
   dac_ = dac;
   integrator_ = integrator;
@@ -180,17 +277,18 @@ void PhaseEngine::run(std::int64_t steps) {
       injected_->sample(time_s() + 0.5 * dn * derived_.tau_s, 0.0, std::span<double>(&omega, 1));
       injector_.set_rate_word(injector_rate_word(omega / derived_.lsb_rate_rad_per_s));
     }
+    if (suppression_ == SuppressionKind::kDither) {
+      dither_.fill(step_, std::span<std::int64_t>(dither_buffer_.data(), un));
+    }
     std::visit(
         [&](auto& r) {
-          const bool xt = crosstalk_->active;
-          const bool inj = injected_ != nullptr;
-          if (inj) {
-            if (xt) affine ? kernel<true, false, true>(r, n) : kernel<true, true, true>(r, n);
-            else affine ? kernel<false, false, true>(r, n) : kernel<false, true, true>(r, n);
-          } else {
-            if (xt) affine ? kernel<true, false, false>(r, n) : kernel<true, true, false>(r, n);
-            else affine ? kernel<false, false, false>(r, n) : kernel<false, true, false>(r, n);
-          }
+          with_flag(crosstalk_->active, [&](auto xt) {
+            with_flag(!affine, [&](auto buffered) {
+              with_flag(injected_ != nullptr, [&](auto inj) {
+                with_suppression(suppression_, [&](auto sup) { kernel<xt(), buffered(), inj(), sup()>(r, n); });
+              });
+            });
+          });
         },
         ramp_);
     period_.steps += n;

@@ -12,6 +12,9 @@
 //             w_n   = white phase noise, sigma = N K_s / sqrt(tau) for an ARW N (rad/sqrt(s))
 //   s_{n+1} = s_n - K d_n                                       rate register (RateIntegrator)
 //   R_{n+1} = reset(R_n + s_{n+1})                              ramp register (RampAccumulator)
+// Suppression ([suppression], loop/suppression.hpp) acts on R or on the DAC level e sees: phase jumps reload R every
+// J steps and blank the next d (the loop reads the rate from the other slots); zero-mean-2pi evaluates e at c_n or c_n - 2^N; dither adds D_n to R's step and
+// takes D_{n-1} out of d. None of it enters s. random-walk-modulation is the sample engine's and is rejected here.
 // Output over a period of M steps (M = round(1 / (output_rate tau))): Omega_out = -(sum of s) / (M K_s), i.e. the
 // net ramp travel over the period; time_s is the centre of the period. Initial state: R = s = 0, c = 0.
 // With d replaced by its continuous slow-time limit this is the paper's eq. (2), tau dR/dt + phi_s + e(R) = 0.
@@ -33,6 +36,7 @@
 #include "foglab/loop/phase_units.hpp"
 #include "foglab/loop/ramp.hpp"
 #include "foglab/loop/rate_integrator.hpp"
+#include "foglab/loop/suppression.hpp"
 #include "foglab/plant/crosstalk_code_table.hpp"
 #include "foglab/stimulus/rate_source.hpp"
 #include "foglab/stimulus/sigma_delta_injector.hpp"
@@ -66,7 +70,8 @@ class PhaseEngine {
 
   double ramp_phase_rad() const;
   double rate_register_rad() const { return units_to_phase(integrator_.rate); }
-  // The ramp without its resets: R + 2 pi (net resets), the integrated feedback phase since the start.
+  // The ramp without its resets and suppression moves: R + 2 pi (net resets) - (jumps and dither added to R), the
+  // integrated feedback phase (sum of s) since the start.
   double unwrapped_ramp_rad() const;
   std::int64_t total_resets() const { return total_resets_; }
   std::int64_t net_resets() const { return net_resets_; }
@@ -77,7 +82,7 @@ class PhaseEngine {
   void run(std::int64_t steps);
   // The drive phi_s + w per step comes from drive_buffer_ (kBuffered) or, for an affine noiseless source, from
   // drive = base + floor(i slope_q / 2^32), with base and slope_q set by run().
-  template <bool kCrosstalk, bool kBuffered, bool kInject, class R>
+  template <bool kCrosstalk, bool kBuffered, bool kInject, SuppressionKind kS, class R>
   void kernel(R& ramp, std::int64_t count);
 
   DerivedQuantities derived_;
@@ -99,6 +104,16 @@ class PhaseEngine {
   std::int64_t injector_phase_units_ = 0;      // g j LSB, the injector's drive phase
   std::int64_t injector_crosstalk_q_ = 0;      // round(k_inj 2^32)
   bool drive_crosstalk_ = false;               // e at c + j
+
+  // Suppression: the kernel, its state, and the phase it has added to R outside s (for unwrapped_ramp_rad).
+  SuppressionKind suppression_ = SuppressionKind::kNone;
+  PhaseJumper jumper_;
+  bool blank_next_ = false;
+  ZeroMean2Pi zero_mean_;
+  DitherSource dither_;
+  std::int64_t dither_previous_units_ = 0;
+  int128 suppression_units_ = 0;
+  std::vector<std::int64_t> dither_buffer_;
 
   std::int64_t step_ = 0;
   std::int64_t total_resets_ = 0;

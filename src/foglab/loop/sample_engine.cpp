@@ -14,7 +14,7 @@ namespace {
 
 SampleEngine::Modulator make_modulator(const GyroConfig& c) {
   const int n = c.loop.ramp_bits;
-  switch (c.sample.modulation) {
+  switch (effective_modulation(c.sample.modulation, c.suppression.method)) {
     case Modulation::kSquare: return SquareModulation({n});
     case Modulation::kFourState: return FourStateModulation({n});
     case Modulation::kRandomWalk: break;
@@ -43,13 +43,19 @@ std::int64_t wrap_total_code(std::int64_t x, int n) {
 }
 
 int segment_length(const GyroConfig& c) {
-  return c.sample.modulation == Modulation::kFourState ? c.sample.samples_per_tau / 2 : c.sample.samples_per_tau;
+  const bool four_state = effective_modulation(c.sample.modulation, c.suppression.method) == Modulation::kFourState;
+  return four_state ? c.sample.samples_per_tau / 2 : c.sample.samples_per_tau;
 }
 
 void check_sample_config(const GyroConfig& c) {
   const auto& s = c.sample;
   const std::string& f = c.source_file;
-  if (s.modulation == Modulation::kFourState && s.samples_per_tau % 2 != 0) {
+  const SuppressionMethod m = c.suppression.method;
+  if (m != SuppressionMethod::kNone && m != SuppressionMethod::kRandomWalkModulation) {
+    throw InputError(located_message(f, 0, "suppression.method",
+                                     "\"" + std::string(enum_to_name(m)) + "\" runs on the phase engine only"));
+  }
+  if (effective_modulation(s.modulation, m) == Modulation::kFourState && s.samples_per_tau % 2 != 0) {
     throw InputError(located_message(f, 0, "sample.samples_per_tau", "four-state modulation needs an even count"));
   }
   if (s.skip_samples >= segment_length(c)) {
