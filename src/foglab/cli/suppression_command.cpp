@@ -133,8 +133,8 @@ int run_suppression_cli(const SuppressionCliOptions& o) {
   if (!o.settle.empty()) eval.settle_s = parse_duration_s(o.settle, "--settle");
   if (!o.dwell.empty()) eval.dwell_s = parse_duration_s(o.dwell, "--dwell");
   eval.noise_duration_s = parse_duration_s(o.noise_duration, "--noise-duration");
-  if (!(eval.settle_s >= 0.0) || !(eval.dwell_s >= 0.0) || !(eval.noise_duration_s >= 2.0)) {
-    throw InputError("--settle, --dwell: must be positive; --noise-duration: at least 2 s (ADEV at 1 s)");
+  if (!(eval.settle_s >= 0.0) || !(eval.dwell_s >= 0.0) || !(eval.noise_duration_s >= 4.0)) {
+    throw InputError("--settle, --dwell: must be positive; --noise-duration: at least 4 s (ADEV at 1 s)");
   }
   std::vector<std::string> names = split(o.methods);
   if (names.empty()) {

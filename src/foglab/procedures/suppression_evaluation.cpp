@@ -30,13 +30,40 @@ struct LevelRun {
   double gyro_time_s = 0.0;
 };
 
-// Advances in chunks until the ramp has reset (at most `cap` steps): whole reset cycles make the mean of a
-// sawtooth exact to a chunk.
+// The mean output over `steps` from now, in rad/s: between the first and the last reset in the window when it holds
+// at least two (whole reset cycles make the mean of a sawtooth exact to a chunk), else over the whole window.
+// Output samples are kept when `samples` is given.
 template <class Engine>
-void to_reset(Engine& e, std::int64_t cap) {
+double window_mean(Engine& e, std::int64_t steps, std::vector<double>* samples) {
   constexpr std::int64_t kChunk = 256;
-  const std::int64_t r = e.total_resets();
-  for (std::int64_t done = 0; done < cap && e.total_resets() == r; done += kChunk) e.advance(kChunk);
+  const double u0 = e.unwrapped_ramp_rad();
+  const std::int64_t n0 = e.steps();
+  double first_u = 0.0;
+  double last_u = 0.0;
+  std::int64_t first_n = -1;
+  std::int64_t last_n = -1;
+  std::int64_t resets = e.total_resets();
+  while (e.steps() - n0 < steps) {
+    if (samples != nullptr) {
+      samples->push_back(e.next_output().rate_rad_per_s);
+    } else {
+      e.advance(std::min(kChunk, steps - (e.steps() - n0)));
+    }
+    if (e.total_resets() != resets) {
+      resets = e.total_resets();
+      last_u = e.unwrapped_ramp_rad();
+      last_n = e.steps();
+      if (first_n < 0) {
+        first_u = last_u;
+        first_n = last_n;
+      }
+    }
+  }
+  const double ks = e.derived().sagnac_scale_s;
+  if (samples == nullptr && first_n >= 0 && last_n > first_n) {
+    return -(last_u - first_u) / (static_cast<double>(last_n - first_n) * ks);
+  }
+  return -(e.unwrapped_ramp_rad() - u0) / (static_cast<double>(e.steps() - n0) * ks);
 }
 
 template <class Engine, class Options>
@@ -51,18 +78,7 @@ LevelRun run_level(const GyroConfig& config, double level_rad_per_s, double eart
   } else {
     e.advance(settle);
   }
-  to_reset(e, dwell);
-  const double u0 = e.unwrapped_ramp_rad();
-  const std::int64_t n0 = e.steps();
-  if (keep_dwell) {
-    e.advance(e.steps_per_output() - e.steps() % e.steps_per_output());  // start on an output period
-    while (e.steps() - n0 < dwell) run.dwell.push_back(e.next_output().rate_rad_per_s);
-  } else {
-    e.advance(dwell);
-  }
-  to_reset(e, dwell);
-  const double ks = e.derived().sagnac_scale_s;
-  run.output_rad_per_s = -(e.unwrapped_ramp_rad() - u0) / (static_cast<double>(e.steps() - n0) * ks);
+  run.output_rad_per_s = window_mean(e, dwell, keep_dwell ? &run.dwell : nullptr);
   run.gyro_time_s = e.time_s();
   return run;
 }
@@ -125,7 +141,9 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
   const DerivedQuantities der = derive(config);
   const double settle_s = o.settle_s > 0.0 ? o.settle_s : 5.0 * design.time_constant_s;
   const double dwell_s = o.dwell_s > 0.0 ? o.dwell_s : 5.0 * design.time_constant_s;
-  const auto settle = static_cast<std::int64_t>(std::ceil(settle_s / der.tau_s));
+  // Whole output periods, so that every level's dwell starts on the same step (common random numbers).
+  const std::int64_t settle =
+      static_cast<std::int64_t>(std::ceil(settle_s / der.output_period_s)) * der.steps_per_output;
   const auto dwell = static_cast<std::int64_t>(std::ceil(dwell_s / der.tau_s));
   const auto noise_dwell =
       std::max(dwell, static_cast<std::int64_t>(std::ceil(o.noise_duration_s / der.tau_s)));
