@@ -128,6 +128,36 @@ TEST(LoadConfig, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(text), "g.toml:6: crosstalk.table: model \"table\" needs a table file");
 }
 
+TEST(LoadConfig, SuppressionSectionLoadsAndRejectsBadValues) {
+  GyroConfig c = parse_gyro_config(std::string(kMinimal) + "[suppression]\nmethod = \"phase-jumps\"\n"
+                                                            "jump_interval_s = 0.002\n", "g.toml");
+  EXPECT_EQ(c.suppression.method, SuppressionMethod::kPhaseJumps);
+  EXPECT_DOUBLE_EQ(c.suppression.jump_interval_s, 0.002);
+  c = parse_gyro_config(std::string(kMinimal) + "[suppression]\nmethod = \"random-dither\"\ndither = \"periodic\"\n"
+                                                "dither_amplitude_rad = 0.3\ndither_frequency_hz = 250\n", "g.toml");
+  EXPECT_EQ(c.suppression.dither, DitherKind::kPeriodic);
+  EXPECT_DOUBLE_EQ(c.suppression.dither_frequency_hz, 250.0);
+  EXPECT_EQ(parse_gyro_config(kMinimal, "g.toml").suppression.method, SuppressionMethod::kNone);
+
+  std::string text = std::string(kMinimal) + "[suppression]\nmethod = \"dither\"\n";
+  EXPECT_EQ(error_of(text),
+            "g.toml:6: suppression.method: \"dither\" is not one of \"none\", \"random-walk-modulation\", "
+            "\"phase-jumps\", \"zero-mean-2pi\", \"random-dither\"");
+  text = std::string(kMinimal) + "[suppression]\njump_interval_s = 0\n";
+  EXPECT_EQ(error_of(text), "g.toml:6: suppression.jump_interval_s: value 0 is out of range (0, 10000]");
+  text = std::string(kMinimal) + "[suppression]\ndither_amplitude_rad = 3.5\n";
+  EXPECT_EQ(error_of(text), "g.toml:6: suppression.dither_amplitude_rad: value 3.5 is out of range (0, 3]");
+  text = std::string(kMinimal) + "[suppression]\ndither = \"sine\"\n";
+  EXPECT_NE(error_of(text).find("g.toml:6: suppression.dither:"), std::string::npos) << error_of(text);
+  text = std::string(kMinimal) + "[suppression]\njump_interval = 0.001\n";
+  EXPECT_EQ(error_of(text), "g.toml:6: suppression.jump_interval: unknown key");
+  text = std::string(kMinimal) + "[suppression]\ndither_frequency_hz = -1\n";
+  EXPECT_NE(error_of(text).find("suppression.dither_frequency_hz"), std::string::npos) << error_of(text);
+  text = std::string(kMinimal) + "[sample]\nmodulation = \"four-state\"\n[suppression]\n"
+                                 "method = \"random-walk-modulation\"\n";
+  EXPECT_NE(error_of(text).find("suppression.method"), std::string::npos) << error_of(text);
+}
+
 class TableFiles : public ::testing::Test {
  protected:
   void SetUp() override {
