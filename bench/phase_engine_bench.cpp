@@ -40,6 +40,21 @@ void BM_PhaseEngine(benchmark::State& state) {
 }
 BENCHMARK(BM_PhaseEngine)->Args({0, 1})->Args({1, 1})->Args({0, 0})->Unit(benchmark::kMillisecond);
 
+// The paper's gyro with each [suppression] method of the phase engine (0 none, 2 phase jumps every 1 ms,
+// 3 zero-mean 2 pi, 4 random dither: the SuppressionMethod order).
+void BM_PhaseEngineSuppression(benchmark::State& state) {
+  GyroConfig c = paper_gyro(0.0, true);
+  c.suppression.method = static_cast<SuppressionMethod>(state.range(0));
+  PhaseEngine e(c, std::make_shared<ConstantRate>(deg_per_h_to_rad_per_s(0.2)));
+  for (auto _ : state) {
+    e.advance(kSteps);
+    benchmark::DoNotOptimize(e.unwrapped_ramp_rad());
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+  state.SetLabel(std::string(enum_to_name(c.suppression.method)));
+}
+BENCHMARK(BM_PhaseEngineSuppression)->Arg(0)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
+
 // The same per-step arithmetic as PhaseEngine::kernel for the bipolar ramp with a crosstalk table, written as one
 // bare loop over plain integers: the reference the engine must match.
 void BM_BareLoop(benchmark::State& state) {
