@@ -1,47 +1,27 @@
 // `foglab suppression` end to end: one JSON object with every method's measured costs, the reference ratio, the
 // methods an engine does not run listed with their reason, bad arguments exit 2.
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
+
+#include "cli_fixture.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class SuppressionCli : public ::testing::Test {
+class SuppressionCli : public foglab::test::CliFixture {
  protected:
+  SuppressionCli() : CliFixture("suppression") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("foglab_suppression_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    CliFixture::SetUp();
     // The paper's gyro with k = 1e-3 and an 18-bit ramp: tau/k = 10.8 ms, a band of +-363 deg/h.
-    std::string text = slurp(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
+    std::string text = foglab::test::slurp(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
     text.replace(text.find("\nk = 1.6e-7"), 11, "\nk = 1e-3");
     text.replace(text.find("ramp_bits = 15"), 14, "ramp_bits = 18");
     gyro_ = (dir_ / "fast.toml").string();
     std::ofstream(gyro_) << text;
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  int run(const std::string& args, std::string* out) {
-    const std::string o = (dir_ / "out").string();
-    const int raw = std::system((std::string(FOGLAB_CLI) + " " + args + " >" + o + " 2>/dev/null </dev/null").c_str());
-    *out = slurp(o);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  }
-  fs::path dir_;
   std::string gyro_;
 };
 

@@ -120,6 +120,7 @@ SuppressionDesign suppression_design(const GyroConfig& config, EngineKind engine
 }
 
 SuppressionCost evaluate_suppression(const GyroConfig& config_in, const SuppressionEvalOptions& o) {
+  if (o.inner_fractions.empty()) throw InputError("suppression: at least one in-band level is needed");
   for (double f : o.inner_fractions) {
     if (!(std::abs(f) < 1.0) || f == 0.0) throw InputError("suppression: in-band levels need 0 < |f| < 1");
   }
@@ -155,11 +156,9 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
   SuppressionCost cost;
   cost.params = config.suppression;
   cost.centre_input_rad_per_s = c;
-  const LevelRun centre = level(config, c, earth, settle, noise_dwell, true, true);
+  const LevelRun centre = level(config, c, earth, settle, dwell, true, false);
   cost.centre_output_rad_per_s = centre.output_rad_per_s;
   cost.gyro_time_s += centre.gyro_time_s;
-  cost.adev_1s_rad_per_s = adev_at_1s(centre.dwell, der.output_period_s);
-  cost.arw_rad_per_sqrt_s = cost.adev_1s_rad_per_s;  // x sqrt(1 s)
 
   auto reading = [&](double f, const LevelRun& run) {
     LevelReading r;
@@ -172,13 +171,15 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
   bool response_done = false;
   for (double f : o.inner_fractions) {
     const bool keep = !response_done && f == *std::max_element(o.inner_fractions.begin(), o.inner_fractions.end());
-    const LevelRun run = level(config, c + f * h, earth, settle, dwell, keep, false);
+    const LevelRun run = level(config, c + f * h, earth, settle, keep ? noise_dwell : dwell, keep, keep);
     cost.gyro_time_s += run.gyro_time_s;
     const LevelReading r = reading(f, run);
     cost.inner.push_back(r);
     cost.residual_half_width_rad_per_s = std::max(cost.residual_half_width_rad_per_s, h * std::abs(1.0 - r.gain));
     if (keep) {
       response_done = true;
+      cost.adev_1s_rad_per_s = adev_at_1s(run.dwell, der.output_period_s);
+      cost.arw_rad_per_sqrt_s = cost.adev_1s_rad_per_s;  // x sqrt(1 s)
       // Mean over groups of g output samples spanning at least 50 injector steps (one LSB every
       // tau Omega_LSB / |f h|), so that the staircase's lumps do not pass for the response.
       const double group_s = std::max(der.output_period_s, 50.0 * der.tau_s * der.lsb_rate_rad_per_s / std::abs(f * h));

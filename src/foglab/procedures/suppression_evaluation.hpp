@@ -14,8 +14,9 @@
 //  - residual dead band half width = h max_j |1 - g_j|: the half width of the dead band that would lose the same
 //    fraction of the input at the worst in-band level (h for a locked gyro, 0 for a perfect one);
 //  - scale-factor error (ppm) at the levels outside the band (|f| > 1): (out_j - out_c) / (Omega_j - c) - 1;
-//  - noise: the overlapping Allan deviation at 1 s of the output at the centre level, from `noise_duration` of
-//    samples at `response_rate`; ARW = ADEV(1 s) x sqrt(1 s);
+//  - noise: the overlapping Allan deviation at 1 s of the output at the largest in-band level (not the centre,
+//    where a method may sit still: zero-mean-2pi at R = 0 draws x - 2 pi with P = 0), over a dwell of at least
+//    `noise_duration`, from samples at `response_rate`; ARW = ADEV(1 s) x sqrt(1 s);
 //  - bandwidth, as the residual's time constant: each level run starts from the centre's state (R = 0), a step of
 //    the input at t = 0. r(t) = (out_j(t) - out_c(t)) / (Omega_j - c) at the largest in-band level is the
 //    normalised step response (common random numbers again), averaged over groups of output samples that span at
@@ -37,7 +38,7 @@ struct SuppressionEvalOptions {
   std::vector<double> outer_fractions{-5.0, -2.0, 2.0, 5.0};  // |f| > 1
   double settle_s = 0.0;           // 0: 5 T
   double dwell_s = 0.0;            // 0: 5 T
-  double noise_duration_s = 100.0; // at the centre level, at least the dwell
+  double noise_duration_s = 100.0; // at the largest in-band level, at least the dwell
   double response_rate_hz = 1000.0;
   EngineKind engine = EngineKind::kPhase;
 };
