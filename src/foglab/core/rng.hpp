@@ -1,5 +1,6 @@
 // Seeded random streams. Every random stream of a run derives from the config's [noise] seed and a fixed stream id,
-// so the same config and seed give bit-identical output whatever else runs.
+// so the same config and seed give bit-identical output whatever else runs. Stream ids: 1 phase-engine noise,
+// 2 detector noise (sample engine), 3 random-walk modulation, 4 suppression (loop/suppression.hpp).
 //  - Xoshiro256pp: xoshiro256++ (Blackman & Vigna 2019), period 2^256 - 1, seeded through splitmix64.
 //  - GaussianStream: N(0, 1) by Boost.Random's ziggurat normal_distribution on that generator.
 // Both are plain values: copying one mid-stream gives two streams that continue identically.
