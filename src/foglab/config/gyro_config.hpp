@@ -277,7 +277,7 @@ struct SuppressionParams {
     v("jump_interval_s", jump_interval_s,
       {.doc = "phase-jumps: T_j, time between random ramp jumps (at least 2 transit times)", .unit = "s",
        .min = 0.0, .max = 1e4, .min_open = true});
-    // |D| < pi keeps the ramp's step s + D below 2 pi, as the ramp register needs.
+    // |D| + |phi_s| < pi keeps the dithered step unambiguous for the interferometer (checked by the engine).
     v("dither_amplitude_rad", dither_amplitude_rad,
       {.doc = "random-dither: A, the dither phase step per transit time (|D_n| <= A)", .unit = "rad", .min = 0.0,
        .max = 3.0, .min_open = true});

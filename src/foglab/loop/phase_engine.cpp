@@ -128,6 +128,16 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
   }
 }
 
+// The dithered step s + D must stay inside the interferometer's unambiguous (-pi, pi): |phi_s| + A < pi.
+void PhaseEngine::check_dither(double max_phi_s_rad) const {
+  if (suppression_ != SuppressionKind::kDither) return;
+  if (!(max_phi_s_rad + dither_.params.amplitude_rad < kPi)) {
+    throw InputError("suppression.dither_amplitude_rad: the dither (" + std::to_string(dither_.params.amplitude_rad) +
+                     " rad) plus the input's Sagnac phase per transit time (" + std::to_string(max_phi_s_rad) +
+                     " rad) must stay below pi");
+  }
+}
+
 double PhaseEngine::ramp_phase_rad() const {
   return std::visit([](const auto& r) { return r.phase_rad(); }, ramp_);
 }
@@ -250,6 +260,7 @@ void PhaseEngine::run(std::int64_t steps) {
       rate0 += earth_rate_rad_per_s_;
       check_phase(rate0 * derived_.sagnac_scale_s);
       check_phase((rate0 + slope * dn) * derived_.sagnac_scale_s);
+      check_dither(std::max(std::abs(rate0), std::abs(rate0 + slope * dn)) * derived_.sagnac_scale_s);
       affine_base_units_ = std::llrint(rate0 * ks_units);
       affine_slope_q_ = std::llrint(slope * ks_units * 0x1.0p32);
       period_.sum_input_rad_per_s += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
@@ -265,6 +276,7 @@ void PhaseEngine::run(std::int64_t steps) {
         drive_buffer_[i] = std::llrint(omega * ks_units);
       }
       check_phase(max_abs * derived_.sagnac_scale_s);
+      check_dither(max_abs * derived_.sagnac_scale_s);
       if (noise_sigma_units_ > 0.0) {
         std::span<double> w(noise_buffer_.data(), un);
         noise_.fill(w, noise_sigma_units_);

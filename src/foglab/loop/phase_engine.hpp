@@ -80,6 +80,7 @@ class PhaseEngine {
   static constexpr std::int64_t kBlock = 2048;
 
   void run(std::int64_t steps);
+  void check_dither(double max_phi_s_rad) const;
   // The drive phi_s + w per step comes from drive_buffer_ (kBuffered) or, for an affine noiseless source, from
   // drive = base + floor(i slope_q / 2^32), with base and slope_q set by run().
   template <bool kCrosstalk, bool kBuffered, bool kInject, SuppressionKind kS, class R>
