@@ -24,6 +24,7 @@
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/sample_engine.hpp"
+#include "foglab/loop/suppression.hpp"
 #include "lock_run.hpp"
 #include "test_gyro.hpp"
 
@@ -59,6 +60,63 @@ GyroConfig jump_gyro(double k, RampReset reset, std::int64_t interval_taus) {
   c.suppression.method = SuppressionMethod::kPhaseJumps;
   c.suppression.jump_interval_s = static_cast<double>(interval_taus) * derive(c).tau_s;
   return c;
+}
+
+TEST(SuppressionKernels, DrawWhatTheHeaderStates) {
+  // PhaseJumper: due every J steps; R0 = lo + u LSB + frac(R), u uniform on 2^N codes: the mean code of M reloads
+  // is (2^N - 1) / 2 within 4 standard errors 2^N / sqrt(12 M).
+  const int n_bits = 10;
+  const std::int64_t lsb_units = std::int64_t{1} << (kPhaseBits - n_bits);
+  PhaseJumper jumper({.interval_steps = 7, .window_lo_units = -kPiUnits, .dac_bits = n_bits, .seed = 3});
+  int due = 0;
+  for (int i = 0; i < 70; ++i) due += jumper.due();
+  EXPECT_EQ(due, 10);
+  const std::int64_t fraction = 12345;  // below one LSB
+  const int m = 200000;
+  double sum_code = 0.0;
+  for (int i = 0; i < m; ++i) {
+    const std::int64_t r0 = jumper.reload(5 * lsb_units + fraction);
+    ASSERT_EQ((r0 + kPiUnits) % lsb_units, fraction);
+    ASSERT_GE(r0, -kPiUnits);
+    ASSERT_LT(r0, kPiUnits);
+    sum_code += static_cast<double>((r0 + kPiUnits) / lsb_units);
+  }
+  const double codes = std::ldexp(1.0, n_bits);
+  EXPECT_NEAR(sum_code / m, (codes - 1.0) / 2.0, 4.0 * codes / std::sqrt(12.0 * m));
+  // ZeroMean2Pi: code or code - 2^N, the latter with P = x / 2 pi (binomial error sqrt(P (1 - P) / M)).
+  ZeroMean2Pi zero_mean({.dac_bits = n_bits, .seed = 3});
+  for (double p : {0.1, 0.5, 0.93}) {
+    const auto x = static_cast<std::int64_t>(p * static_cast<double>(kTwoPiUnits));
+    int low = 0;
+    for (int i = 0; i < m; ++i) {
+      const std::int64_t c = zero_mean.code(x);
+      ASSERT_TRUE(c == (x >> (kPhaseBits - n_bits)) || c == (x >> (kPhaseBits - n_bits)) - (1 << n_bits));
+      low += c < 0;
+    }
+    EXPECT_NEAR(static_cast<double>(low) / m, p, 4.0 * std::sqrt(p * (1.0 - p) / m)) << p;
+  }
+  // DitherSource: random D uniform in [-A, A] (variance A^2 / 3, its sample variance within 4 standard errors
+  // A^2 sqrt(4/45 / M)); periodic A sin(2 pi f n tau) to the rounding.
+  DitherSource random({.periodic = false, .amplitude_rad = 0.5, .seed = 3});
+  std::vector<std::int64_t> d(m);
+  random.fill(0, d);
+  const double a = static_cast<double>(random.amplitude_units);
+  double sum = 0.0;
+  double sum2 = 0.0;
+  for (std::int64_t v : d) {
+    ASSERT_LE(std::abs(v), random.amplitude_units);
+    sum += static_cast<double>(v) / a;
+    sum2 += (static_cast<double>(v) / a) * (static_cast<double>(v) / a);
+  }
+  EXPECT_NEAR(sum / m, 0.0, 4.0 / std::sqrt(3.0 * m));
+  EXPECT_NEAR(sum2 / m, 1.0 / 3.0, 4.0 * std::sqrt(4.0 / 45.0 / m));
+  DitherSource periodic({.periodic = true, .amplitude_rad = 0.5, .frequency_hz = 1000.0, .tau_s = 1e-5, .seed = 3});
+  std::vector<std::int64_t> q(400);
+  periodic.fill(1000, q);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double expected = a * std::sin(kTwoPi * 1000.0 * 1e-5 * static_cast<double>(1000 + i));
+    EXPECT_NEAR(static_cast<double>(q[i]), expected, 1.0);
+  }
 }
 
 TEST(PhaseJumps, InsideTheFormerBandTheOutputFollowsTheClosedForm) {

@@ -192,8 +192,20 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
       };
       const double first = response(0);
       const double limit = std::abs(first - r.gain) / std::exp(1.0);
+      // The groups' scatter over the second half of the settling record: a first group within 3 of it of the
+      // final value has settled already (a crossing found in the scatter would time the noise).
+      double sum = 0.0;
+      double sum2 = 0.0;
+      for (std::size_t q = n / 2; q < n; ++q) {
+        sum += response(q);
+        sum2 += response(q) * response(q);
+      }
+      const double half = static_cast<double>(n - n / 2);
+      const double scatter = n >= 4 ? std::sqrt(std::max(sum2 / half - (sum / half) * (sum / half), 0.0)) : 0.0;
       std::size_t i = 0;
-      while (i + 1 < n && std::abs(response(i) - r.gain) > limit) ++i;
+      if (std::abs(first - r.gain) > 3.0 * scatter) {
+        while (i + 1 < n && std::abs(response(i) - r.gain) > limit) ++i;
+      }
       cost.settling_time_s = (static_cast<double>(i) + 0.5) * static_cast<double>(g) * der.output_period_s;
     }
   }

@@ -22,7 +22,8 @@
 //    normalised step response (common random numbers again), averaged over groups of output samples that span at
 //    least 50 injector steps; the settling time is the first t (a group's centre) at which
 //    |r - g| <= |r(first group) - g| / e. For a locked gyro it is about tau/k (the response decays to g = 0); a
-//    method that settles within the first group reports that group's centre (an upper bound).
+//    method that settles within the first group (|r(first group) - g| within 3 scatters of the groups over the
+//    second half of the settle record) reports that group's centre, an upper bound.
 #pragma once
 
 #include <string>
