@@ -235,7 +235,8 @@ Command register_suppression(CLI::App& root) {
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
   app->add_option("--settle", o->settle, "settling time per level (default 5 tau/k)");
   app->add_option("--dwell", o->dwell, "averaging time per level (default 5 tau/k)");
-  app->add_option("--noise-duration", o->noise_duration, "output record at the largest in-band level for ADEV(1 s) (default 100 s)");
+  app->add_option("--noise-duration", o->noise_duration,
+                  "output record at the largest in-band level for ADEV(1 s) (default 100 s)");
   return {app, [o] { return run_suppression_cli(*o); }};
 }
 

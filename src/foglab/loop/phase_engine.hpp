@@ -13,8 +13,9 @@
 //   s_{n+1} = s_n - K d_n                                       rate register (RateIntegrator)
 //   R_{n+1} = reset(R_n + s_{n+1})                              ramp register (RampAccumulator)
 // Suppression ([suppression], loop/suppression.hpp) acts on R or on the DAC level e sees: phase jumps reload R every
-// J steps and blank the next d (the loop reads the rate from the other slots); zero-mean-2pi evaluates e at c_n or c_n - 2^N; dither adds D_n to R's step and
-// takes D_{n-1} out of d. None of it enters s. random-walk-modulation is the sample engine's and is rejected here.
+// J steps and blank the next d (the loop reads the rate from the other slots); zero-mean-2pi evaluates e at c_n or
+// c_n - 2^N; dither adds D_n to R's step and takes D_{n-1} out of d. None of it enters s. random-walk-modulation
+// is the sample engine's and is rejected here.
 // Output over a period of M steps (M = round(1 / (output_rate tau))): Omega_out = -(sum of s) / (M K_s), i.e. the
 // net ramp travel over the period; time_s is the centre of the period. Initial state: R = s = 0, c = 0.
 // With d replaced by its continuous slow-time limit this is the paper's eq. (2), tau dR/dt + phi_s + e(R) = 0.

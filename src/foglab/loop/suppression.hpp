@@ -8,8 +8,9 @@
 // below the DAC, lo = 0 (wrap) or -pi (centered, bipolar). The jump R0 - R is a whole number of DAC codes, uniform
 // modulo 2 pi whatever R was, so every interval starts from a uniform R0 on the window [lo, lo + 2 pi); keeping
 // the fraction keeps the sub-LSB sigma-delta of the ramp running across the jump, so the sum of s and the sum of
-// the DAC steps the loop sees differ by one fraction over the run, not by a random fraction per jump. The next slot's demodulated error is blanked (d = 0: the integrator
-// holds), since the interferometer sees the jump as a DAC step. Between jumps the slow-time loop
+// the DAC steps the loop sees differ by one fraction over the run, not by a random fraction per jump. The next
+// slot's demodulated error is blanked (d = 0: the integrator holds), since the interferometer sees the jump as a
+// DAC step. Between jumps the slow-time loop
 // tau dR/dt = -(phi_s + k R) relaxes R toward R* = -phi_s / k, moving it by (R* - R0)(1 - exp(-x)), x = k J
 // (J in tau), so the mean feedback step is
 //   <s> = -(phi_s + e_mean) (1 - exp(-x)) / x,   e_mean = k E[R0] = the mean of e over the window,

@@ -7,8 +7,9 @@
 // earth-rate component included in the input) on a fresh engine with the same seed, so the methods' random draws are
 // common to all levels (common random numbers: level-to-level differences carry no jump or dither noise of their
 // own). After `settle` the mean output over `dwell` is read from the integrated feedback (between the first and the
-// last reset in the dwell when it holds two, so that whole sawtooth cycles are averaged). With T = tau / k_eff (k_eff = peak-to-peak e over the ramp range; tau/k for the linear
-// model) both default to 5 T: the unsuppressed loop's decay toward lock leaves e^-5 of the initial offset.
+// last reset in the dwell when it holds two, so that whole sawtooth cycles are averaged). With T = tau / k_eff
+// (k_eff = peak-to-peak e over the ramp range; tau/k for the linear model) both default to 5 T: the unsuppressed
+// loop's decay toward lock leaves e^-5 of the initial offset.
 //
 //  - in-band gain g_j = (out_j - out_c) / (Omega_j - c) at the levels inside the former band (|f| < 1);
 //  - residual dead band half width = h max_j |1 - g_j|: the half width of the dead band that would lose the same
