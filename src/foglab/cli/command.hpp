@@ -22,5 +22,6 @@ Command register_deadband(CLI::App& root);
 Command register_allan(CLI::App& root);
 Command register_analyze(CLI::App& root);
 Command register_board(CLI::App& root);
+Command register_suppression(CLI::App& root);
 
 }  // namespace foglab::cli
