@@ -103,19 +103,29 @@ SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult
 }
 
 // The ramp's diffusion constant from the block noise outside the locked core (inside it, blocks longer than tau/k
-// see less noise): sigma_b from the block-to-block differences, robustly (1.4826 MAD / sqrt 2), leaving out the
-// blocks with a reset and their neighbours, where the sawtooth jumps.
+// see less noise). sigma_b from the first and the second differences of the block means (variances 2 sigma_b^2 and
+// 6 sigma_b^2 for white noise), robustly (1.4826 MAD), leaving out the blocks with a reset and their neighbours,
+// where the sawtooth jumps. The deterministic decay between resets adds to both, the slope to the first and the
+// curvature to the second: the smaller of the two is taken.
 double ramp_diffusion(const SweepRecord& rec, const ZeroOutputReading& raw, double ks, double tau) {
-  std::vector<double> diffs;
-  for (std::size_t i = 1; i + 1 < rec.size(); ++i) {
-    if (raw.found && i + 1 >= raw.core_first && i <= raw.core_last) continue;
-    if (rec.resets[i - 1] + rec.resets[i] + rec.resets[i + 1] != 0) continue;
-    diffs.push_back(std::abs(rec.output_rad_per_s[i] - rec.output_rad_per_s[i - 1]));
+  std::vector<double> first;
+  std::vector<double> second;
+  const auto& y = rec.output_rad_per_s;
+  for (std::size_t i = 2; i + 2 < rec.size(); ++i) {
+    if (raw.found && i + 2 >= raw.core_first && i <= raw.core_last + 1) continue;
+    bool reset = false;
+    for (std::size_t j = i - 2; j <= i + 2; ++j) reset = reset || rec.resets[j] != 0;
+    if (reset) continue;
+    first.push_back(std::abs(y[i] - y[i - 1]));
+    second.push_back(std::abs(y[i + 1] - 2.0 * y[i] + y[i - 1]));
   }
-  if (diffs.size() < 8) return 0.0;
-  auto mid = diffs.begin() + static_cast<std::ptrdiff_t>(diffs.size() / 2);
-  std::nth_element(diffs.begin(), mid, diffs.end());
-  const double sigma_b = 1.4826 * *mid / std::sqrt(2.0);
+  if (first.size() < 8) return 0.0;
+  auto median = [](std::vector<double>& v) {
+    auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+  };
+  const double sigma_b = 1.4826 * std::min(median(first) / std::sqrt(2.0), median(second) / std::sqrt(6.0));
   return sigma_b * sigma_b * ks * ks * rec.block_s / (2.0 * tau * tau);
 }
 
