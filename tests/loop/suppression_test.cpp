@@ -248,13 +248,12 @@ TEST(RandomWalkModulation, SuppressionMethodSelectsTheSampleEnginesRandomWalk) {
   EXPECT_THROW(validate_config(by_method), InputError);
 }
 
-// PHYSICS.md section 9 claims the random-walk modulation removes the dead band (residual ~1e-3 of the square case).
-// On this board the closed loop does not bear it out (measured, foglab simulate --engine sample, 2 s from R = 0):
-// the loop stays locked at -90, -30 and +30 deg/h (band +-363 deg/h unsuppressed), reads 23 at +90 and -11 at -180;
-// open loop, e(R) is flat to 2 % (sample_engine_test RandomWalkModulationDecorrelatesAndFourStateDoesNot), but the
-// per-slot residual (3 pi k |R| with random sign) and the V_m^2 term's bias are not. Disabled until the engine or
-// the claim is settled; the tolerance is the one the claim implies.
-TEST(RandomWalkModulation, DISABLED_RemovesTheDeadBandInTheSampleEngine) {
+// PHYSICS.md section 9: the random-walk modulation removes the dead band. The drive's beta V^2 term demodulates to
+// r_n 2 beta V_R Delta V_m: +k R on the three quarters of slots where the modulation steps by +-pi/2 without
+// wrapping, -3 k R on the quarter where it wraps (Delta V_m = -+3 pi/2 against the reference's +-pi/2), so zero on
+// average. The engine must therefore feed the wrap slots to the first loop (it holds only for the ramp's own
+// 2 pi jumps); holding them out, as it first did, leaves +k R and the full band.
+TEST(RandomWalkModulation, RemovesTheDeadBandInTheSampleEngine) {
   const double k = 1e-3;
   GyroConfig c = beta_board(k);
   const double phi = 0.5 * kTwoPi * k;

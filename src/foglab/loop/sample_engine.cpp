@@ -201,9 +201,15 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
       d = pair_demodulator_.step(sums[0], m.rate_ref[0]);
     }
     if (table != nullptr) d += table[ramp_code];
-    // A demodulated error that holds a slot with a 2 pi jump (w != 0) is a gain-loop sample: the first loop holds.
+    // A demodulated error that holds a slot with a 2 pi jump (w != 0) is a gain-loop sample. The first loop holds
+    // for the jumps of the ramp (resets, total-code wraps), which are rare; not for the random-walk modulation's own
+    // wraps, which are a quarter of its slots and carry the opposite sign of the drive's V_R Delta V_m product: their
+    // rate information is what cancels the crosstalk's level-dependent error on average (PHYSICS.md section 9), and
+    // the 2 pi eps they carry has zero mean (wraps up and down are equally likely) while the gain loop trims eps.
     const int w = wraps + previous_wraps_;
+    const int hold = w - (m.wraps + previous_modulation_wraps_);
     previous_wraps_ = wraps;
+    previous_modulation_wraps_ = m.wraps;
     if (open) {
       open_sum_error_ += d;
       open_sum_gain_ += g;
@@ -217,7 +223,7 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
       }
       dac_.set_trim(gain_loop_.trim());
     }
-    const std::int64_t s = first_loop_.step(w != 0 ? 0 : d);
+    const std::int64_t s = first_loop_.step(hold != 0 ? 0 : d);
     const std::int64_t jump = ramp.step(s);
     period_.sum_s += s;
     period_.resets += (jump != 0);
@@ -282,6 +288,7 @@ OpenLoopResult SampleEngine::open_loop(double ramp_phase_rad, std::int64_t settl
     dac_step_.reset(r.code());
   }, ramp_);
   previous_wraps_ = 0;
+  previous_modulation_wraps_ = 0;
   const double n = static_cast<double>(taus);
   return {units_to_phase(open_sum_error_) / n, units_to_phase(open_sum_gain_) / n};
 }

@@ -134,6 +134,7 @@ class SampleEngine {
   DacStep dac_step_;
   std::shared_ptr<const CrosstalkCodeTable> phase_crosstalk_;  // immutable, shared by copies
   int previous_wraps_ = 0;             // J_{n-1}
+  int previous_modulation_wraps_ = 0;  // the part of J_{n-1} from the modulation's own wraps
   std::int64_t previous_total_wraps_ = 0;
   double injected_v_ = 0.0;  // V_injected at the adder: 0 without an injector
   RateSourcePtr injected_;
