@@ -126,6 +126,8 @@ TEST_F(BoardFile, RejectsMixedDacsSourcesAndInjectorCrosstalk) {
   expect_rejected(kGood, 3, "crosstalk.source: axis 2");
   write("z.toml", axis_toml("model = \"none\"", 15, "[injector]\ncrosstalk_k = 1e-8\n"));
   expect_rejected(kGood, 2, "crosstalk_k");
+  write("z.toml", axis_toml("model = \"none\"", 15, "[suppression]\nmethod = \"zero-mean-2pi\"\n"));
+  expect_rejected(kGood, 2, "runs no suppression method");
 }
 
 TEST_F(BoardFile, LoadsPairTablesAndRejectsBadOnes) {

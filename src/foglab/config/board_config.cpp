@@ -236,6 +236,12 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
                                        who + " sets [injector] crosstalk_k: on the board the injecting DAC's "
                                              "crosstalk is matrix_k's term"));
     }
+    if (a.suppression.method != SuppressionMethod::kNone) {
+      throw InputError(located_message(file, line_of(*axes), "axes",
+                                       who + " sets [suppression] method = \"" +
+                                           std::string(enum_to_name(a.suppression.method)) +
+                                           "\": the board engine runs no suppression method"));
+    }
     auto& k_ii = b.matrix_k[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)];
     reconcile_self_term(a, k_ii, file, line_of(*mk), i);
   }

@@ -159,9 +159,9 @@ std::int64_t BoardEngine::demodulate(std::size_t i) {
   if (a.self->active) d += a.self->units[static_cast<std::size_t>(xt_code + a.self->offset)];
   for (int m = 0; m < a.cross_count; ++m) {
     const Axis::CrossTerm& c = a.cross[static_cast<std::size_t>(m)];
-    const std::int64_t code = axes_[c.j].visible_code;
-    d += c.table != nullptr ? c.table[code]
-                            : static_cast<std::int64_t>((static_cast<int128>(code * c.lsb_units) * c.q) >> 48);
+    const std::int64_t seen = axes_[c.j].visible_code;
+    d += c.table != nullptr ? c.table[seen]
+                            : static_cast<std::int64_t>((static_cast<int128>(seen * c.lsb_units) * c.q) >> 48);
   }
   return d;
 }
