@@ -140,7 +140,7 @@ TEST(BoardProcedure, PapersProcedureWithoutSelfTermShowsOnlyTheInjectorsBias) {
   const double amplitude = kTwoPi * k[0][1] / d.sagnac_scale_s;
   // J is uniform over each whole wrap; the partial wraps (at both ends and the slow one around zero injection, each
   // at most t_w = sqrt(4 pi tau / (K_s a)) long for the sweep rate a) move the mean by at most amplitude 3 t_w / T.
-  const double duration = rec.size() * rec.block_s;
+  const double duration = static_cast<double>(rec.size()) * rec.block_s;
   const double a = 5.0 * (kTwoPi * 1.6e-5 / d.sagnac_scale_s) / 200.0;
   const double t_wrap = std::sqrt(4.0 * kPi * d.tau_s / (d.sagnac_scale_s * a));
   EXPECT_NEAR(bias, 0.5 * amplitude, amplitude * 3.0 * t_wrap / duration);
