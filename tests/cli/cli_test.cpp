@@ -9,22 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include "run_cli.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace test = foglab::test;
 
-struct RunResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using RunResult = test::CliRun;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return test::slurp_file(p); }
 
 class Cli : public ::testing::Test {
  protected:
@@ -35,16 +29,7 @@ class Cli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   RunResult run(const std::string& args, const std::string& program = FOGLAB_CLI) {
-    const fs::path out = dir_ / "stdout";
-    const fs::path err = dir_ / "stderr";
-    const std::string cmd = program + " " + args + " >" + out.string() + " 2>" + err.string() +
-                            " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    RunResult r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    return test::run_cli(args, dir_, program);
   }
   std::string write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;

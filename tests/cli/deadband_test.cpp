@@ -10,16 +10,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "run_cli.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace test = foglab::test;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return test::slurp_file(p); }
 
 class DeadbandCli : public ::testing::Test {
  protected:

@@ -1,25 +1,18 @@
-// A test fixture for the CLI end to end: a private temporary folder, the text of a file, and a run of the foglab
-// binary (FOGLAB_CLI) with stdout captured and stderr dropped, giving the exit status.
+// A test fixture for the CLI end to end: a private temporary folder and a run of the foglab binary (run_cli.hpp)
+// giving the exit status and stdout.
 #pragma once
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
+
+#include "run_cli.hpp"
 
 namespace foglab::test {
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+inline std::string slurp(const std::filesystem::path& p) { return slurp_file(p); }
 
 class CliFixture : public ::testing::Test {
  protected:
@@ -29,10 +22,9 @@ class CliFixture : public ::testing::Test {
   void SetUp() override { std::filesystem::create_directories(dir_); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   int run(const std::string& args, std::string* out) {
-    const std::string o = (dir_ / "out").string();
-    const int raw = std::system((std::string(FOGLAB_CLI) + " " + args + " >" + o + " 2>/dev/null </dev/null").c_str());
-    *out = slurp(o);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    const CliRun r = run_cli(args, dir_);
+    *out = r.out;
+    return r.status;
   }
   std::filesystem::path dir_;
 };

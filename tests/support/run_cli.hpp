@@ -25,12 +25,13 @@ inline std::string slurp_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-// `args` after the program name, as one shell word list; stdin is /dev/null.
-inline CliRun run_cli(const std::string& args, const std::filesystem::path& scratch_dir) {
+// `args` after the program name, as one shell word list; stdin is /dev/null. `program` may wrap the binary (script(1)
+// for a terminal).
+inline CliRun run_cli(const std::string& args, const std::filesystem::path& scratch_dir,
+                      const std::string& program = FOGLAB_CLI) {
   const auto out = scratch_dir / "cli.stdout";
   const auto err = scratch_dir / "cli.stderr";
-  const std::string cmd =
-      std::string(FOGLAB_CLI) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string cmd = program + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int raw = std::system(cmd.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
