@@ -99,7 +99,9 @@ void expect_noisy_band(GyroConfig c, double sigma_r_rad) {
     const DeadbandResult r = run_deadband(c, o);
     ASSERT_TRUE(r.fit_ok) << seed;
     EXPECT_EQ(r.fit_model, "noise-aware");
-    EXPECT_NEAR(r.locked_spread_rad, sigma_r_rad, 0.15 * sigma_r_rad);  // D read from the record's noise
+    // D read from the record's noise: a MAD estimate of sigma_b from at least ~200 of the 1000 blocks (those outside
+    // the locked core and away from resets) has a relative sd of about 1.17 / sqrt(200) = 8 %: 3 sd.
+    EXPECT_NEAR(r.locked_spread_rad, sigma_r_rad, 0.25 * sigma_r_rad);
     halves.push_back(0.5 * (r.upper_rad_per_s - r.lower_rad_per_s));
     centers.push_back(0.5 * (r.upper_rad_per_s + r.lower_rad_per_s));
     reported_sd += r.fit_half_width_sd_rad_per_s / kSeeds;
@@ -129,6 +131,16 @@ void expect_noisy_band(GyroConfig c, double sigma_r_rad) {
 TEST(InjectedSelfTest, FindsTheBipolarBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kBipolar), 0.15); }
 TEST(InjectedSelfTest, FindsTheCenteredBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kCentered), 0.1); }
 TEST(InjectedSelfTest, FindsTheWrapBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kWrap), 0.1); }
+// The sine on a circle (centered): a slip of the ramp is a reset. In the bipolar range, which holds two sine
+// periods, noise makes the ramp slip by 2 pi to the next lock point without a reset, and the fit is biased there
+// (docs/self-test.md, known limits).
+TEST(InjectedSelfTest, FindsTheSineBandWithNoise) {
+  GyroConfig c = test::sine_gyro(5e-4, 0.7, RampReset::kCentered, 15);
+  c.loop.output_rate_hz = 4000.0;
+  c.crosstalk.k = 5e-4;  // for expect_noisy_band's scales: the sine's slope at its lock point is at most A
+  expect_noisy_band(c, 0.04);
+}
+
 TEST(InjectedSelfTest, ATrueRateShiftsTheInjectedBandByItself) {
   // lower/upper are input rates (true + injected): a true rotation inside the test leaves them where they were.
   const GyroConfig c = fast_gyro(RampReset::kBipolar);
