@@ -198,6 +198,8 @@ TEST_F(TableFiles, BadTablesAreRejectedWithTheirLine) {
   EXPECT_NE(load_with("phase,err\n0,1\n").find("xt.csv:1"), std::string::npos);
   EXPECT_NE(load_with("ramp_phase_rad,error_rad\n0.0,nan\n1,2\n").find("xt.csv:2"), std::string::npos);
   EXPECT_NE(load_with("ramp_phase_rad,error_rad\n7.0,1\n1,2\n").find("[0, 2 pi)"), std::string::npos);
+  EXPECT_NE(load_with("ramp_phase_rad,error_rad\n0,10\n1,0.1\n").find(":2: error_rad: must lie in [-0.5, 0.5]"),
+            std::string::npos);
   EXPECT_NE(load_with("").find("empty"), std::string::npos);
   EXPECT_NE(load_with("ramp_phase_rad,error_rad\n0.5\n").find("xt.csv:2"), std::string::npos);
   // Every message names the config's key and line too.

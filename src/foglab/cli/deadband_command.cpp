@@ -233,6 +233,12 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   if (progress) opt.progress = [&progress](double done_s, double total_s) { progress->update(done_s, total_s); };
   const DeadbandResult r = run_deadband(config, opt);
   if (progress) progress->finish();
+  if (r.source != "fit") {
+    // The best estimate is then only the model-free reading, which noise and the sweep's lag shift: say so.
+    std::cerr << fmt::format("foglab deadband: warning: the swept-model fit failed; the band reported is the {} "
+                             "reading (a slower sweep or a wider --from/--to may let the fit converge)\n",
+                             r.source);
+  }
   const nlohmann::ordered_json j = to_json(config, r, opt, o.points);
   write_command_report(o.report, "deadband",
                        fmt::format("foglab deadband: {}, {} method", config.name, j["method"].get<std::string>()),

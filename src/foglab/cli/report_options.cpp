@@ -4,7 +4,8 @@ namespace foglab::cli {
 
 void add_report_options(CLI::App& app, ReportOptions& o) {
   app.add_option("--report", o.path, "write a self-contained HTML report (charts and every reported number)")
-      ->type_name("FILE.html");
+      ->type_name("FILE.html")
+      ->check([](const std::string& v) { return v.empty() ? std::string("empty file name") : std::string(); });
   app.add_flag("--progress", o.progress, "progress on stderr even with --json or when stderr is not a terminal");
 }
 

@@ -30,6 +30,9 @@ struct SuppressionCliOptions {
   std::string jump_interval;
   double dither_amplitude_rad = 0.0;
   double dither_frequency_hz = 0.0;
+  bool dither_amplitude_given = false;
+  bool dither_frequency_given = false;
+  bool methods_given = false;
   std::string engine = "phase";
   std::string settle;
   std::string dwell;
@@ -116,13 +119,13 @@ int run_suppression_cli(const SuppressionCliOptions& o) {
     base.suppression.jump_interval_s = parse_duration_s(o.jump_interval, "--jump-interval");
     if (!(base.suppression.jump_interval_s > 0.0)) throw InputError("--jump-interval: must be positive");
   }
-  if (o.dither_amplitude_rad != 0.0) {
+  if (o.dither_amplitude_given) {
     if (!(o.dither_amplitude_rad > 0.0 && o.dither_amplitude_rad <= 3.0)) {
       throw InputError("--dither-amplitude: must lie in (0, 3] rad");
     }
     base.suppression.dither_amplitude_rad = o.dither_amplitude_rad;
   }
-  if (o.dither_frequency_hz != 0.0) {
+  if (o.dither_frequency_given) {
     if (!(o.dither_frequency_hz > 0.0 && o.dither_frequency_hz <= 1e7)) {
       throw InputError("--dither-frequency: must lie in (0, 1e7] Hz");
     }
@@ -130,13 +133,21 @@ int run_suppression_cli(const SuppressionCliOptions& o) {
   }
   SuppressionEvalOptions eval;
   eval.engine = o.engine == "sample" ? EngineKind::kSample : EngineKind::kPhase;
-  if (!o.settle.empty()) eval.settle_s = parse_duration_s(o.settle, "--settle");
-  if (!o.dwell.empty()) eval.dwell_s = parse_duration_s(o.dwell, "--dwell");
-  eval.noise_duration_s = parse_duration_s(o.noise_duration, "--noise-duration");
-  if (!(eval.settle_s >= 0.0) || !(eval.dwell_s >= 0.0) || !(eval.noise_duration_s >= 4.0)) {
-    throw InputError("--settle, --dwell: must be positive; --noise-duration: at least 4 s (ADEV at 1 s)");
-  }
+  // Each level's settle and dwell, and the noise run: positive and at most 1e7 s of gyro time (as deadband's sweep).
+  auto duration = [](const std::string& text, const char* name, double min_s, const char* range) {
+    const double t = parse_duration_s(text, name);
+    if (!(t >= min_s && t > 0.0) || !(t <= 1e7)) throw InputError(std::string(name) + ": must lie in " + range);
+    return t;
+  };
+  if (!o.settle.empty()) eval.settle_s = duration(o.settle, "--settle", 0.0, "(0, 1e7] s");
+  if (!o.dwell.empty()) eval.dwell_s = duration(o.dwell, "--dwell", 0.0, "(0, 1e7] s");
+  // ADEV at 1 s needs a few seconds of noise run.
+  eval.noise_duration_s = duration(o.noise_duration, "--noise-duration", 4.0, "[4, 1e7] s");
   std::vector<std::string> names = split(o.methods);
+  if (o.methods_given && (names.empty() || o.methods.front() == ',' || o.methods.back() == ',' ||
+                          o.methods.find(",,") != std::string::npos)) {
+    throw InputError("--methods: an empty method name in \"" + o.methods + "\"");
+  }
   if (names.empty()) {
     names = eval.engine == EngineKind::kPhase
                 ? std::vector<std::string>{"none", "phase-jumps", "zero-mean-2pi", "random-dither", "periodic-dither"}
@@ -228,10 +239,13 @@ Command register_suppression(CLI::App& root) {
   add_gyro_options(*app, o->common);
   app->add_option("--methods", o->methods,
                   "comma-separated: none, random-walk-modulation, phase-jumps, zero-mean-2pi, random-dither, "
-                  "periodic-dither (default: all the engine runs)");
+                  "periodic-dither (default: all the engine runs)")
+      ->each([o](const std::string&) { o->methods_given = true; });
   app->add_option("--jump-interval", o->jump_interval, "phase jumps: T_j (s unless suffixed; default [suppression])");
-  app->add_option("--dither-amplitude", o->dither_amplitude_rad, "dither: A, rad per transit time");
-  app->add_option("--dither-frequency", o->dither_frequency_hz, "periodic dither: f, Hz");
+  app->add_option("--dither-amplitude", o->dither_amplitude_rad, "dither: A, rad per transit time")
+      ->each([o](const std::string&) { o->dither_amplitude_given = true; });
+  app->add_option("--dither-frequency", o->dither_frequency_hz, "periodic dither: f, Hz")
+      ->each([o](const std::string&) { o->dither_frequency_given = true; });
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
   app->add_option("--settle", o->settle, "settling time per level (default 5 tau/k)");
   app->add_option("--dwell", o->dwell, "averaging time per level (default 5 tau/k)");

@@ -58,6 +58,11 @@ CrosstalkTableData read_crosstalk_table_csv(const std::string& path) {
       throw InputError(located_message(path, lineno, "ramp_phase_rad", "must lie in [0, 2 pi)"));
     }
     data.ramp_phase_rad.push_back(x);
+    // The same bound as the sine model's amplitude: an error beyond it is no crosstalk a loop survives, and the
+    // registers' per-code table must not overflow.
+    if (std::abs(y) > 0.5) {
+      throw InputError(located_message(path, lineno, "error_rad", "must lie in [-0.5, 0.5] rad"));
+    }
     data.error_rad.push_back(y);
   }
   if (!header_seen) throw InputError(path + ": empty crosstalk table");

@@ -11,7 +11,22 @@
 namespace foglab {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  temp_path_ = path_ + ".tmp." + std::to_string(::getpid());
+  // The rename replaces whatever the name points at: follow a symlink to its file (the link stays), and never
+  // replace a device, a directory or a fifo (a report to /dev/null must not turn it into a file).
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path target(path_);
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(target, ec)); ++hops) {
+    const fs::path to = fs::read_symlink(target, ec);
+    if (ec || hops > 32) throw InputError(path_ + ": cannot resolve the link");
+    target = to.is_absolute() ? to : target.parent_path() / to;
+  }
+  const fs::file_status st = fs::status(target, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    throw InputError(path_ + ": not a regular file; foglab writes only regular files");
+  }
+  target_path_ = target.string();
+  temp_path_ = target_path_ + ".tmp." + std::to_string(::getpid());
   file_ = std::fopen(temp_path_.c_str(), "wb");
   if (file_ == nullptr) throw InputError(path_ + ": cannot write (" + std::strerror(errno) + ")");
 }
@@ -43,7 +58,7 @@ void AtomicFile::commit() {
   std::fclose(file_);
   file_ = nullptr;
   std::error_code ec;
-  std::filesystem::rename(temp_path_, path_, ec);
+  std::filesystem::rename(temp_path_, target_path_, ec);
   if (ec) throw InputError(path_ + ": cannot replace the file (" + ec.message() + ")");
   committed_ = true;
 }

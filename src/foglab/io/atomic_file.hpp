@@ -26,6 +26,7 @@ class AtomicFile {
 
  private:
   std::string path_;
+  std::string target_path_;  // path_ with a symlink followed
   std::string temp_path_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;

@@ -47,6 +47,9 @@ class Search {
     const double period = engine_.derived().output_period_s;
     const auto n = std::max<std::int64_t>(1, std::llround(duration / period));
     tail_count_ = 0;
+    if (engine_.time_s() + duration > kMaxGyroTime_s) {
+      throw InputError("adaptive search: more than 1e7 s of gyro time without bracketing the edges");
+    }
     for (std::int64_t i = 0; i < n; ++i) {
       last_ = engine_.next_output();
       tail_[tail_count_++ % kTail] = last_.rate_rad_per_s;
@@ -75,8 +78,11 @@ class Search {
   // The decay time of the output after a step of size y0: chunk means of 16 output samples (they average the DAC's
   // output quantisation) until the output falls below y0 / 4, then T = -1 / slope of ln|y| against t over the chunks
   // between 0.9 y0 and y0 / 4. 0 at a reset; `limit` when it does not decay in time.
-  double decay_time(double y0, double limit, bool& reset) {
-    constexpr int kChunk = 16;
+  double decay_time(double y0, double limit, bool& reset, int chunk = 16) {
+    const int kChunk = chunk;
+    if (engine_.time_s() + limit > kMaxGyroTime_s) {
+      throw InputError("adaptive search: more than 1e7 s of gyro time without finding the loop's time constant");
+    }
     const double period = output_period_s();
     double t = 0.0;
     reset = false;
@@ -104,6 +110,13 @@ class Search {
         n += 1.0;
       }
     }
+    if (t < limit && n < 3.0) {
+      // Decayed within a few chunks: too fast to time with chunks this long (-1: the caller retries with
+      // single output samples); a loop faster than the output rate itself cannot be timed.
+      if (kChunk > 1) return -1.0;
+      throw InputError("adaptive search: the loop settles within 3 output periods (tau/k < " +
+                       std::to_string(3.0 * period) + " s): raise [loop] output_rate_hz");
+    }
     if (t >= limit || n < 3.0) return limit;
     const double slope = (n * stl - st * sl) / (n * stt - st * st);
     return slope < 0.0 ? -1.0 / slope : limit;
@@ -125,6 +138,7 @@ class Search {
     }
   }
   static constexpr int kTail = 16;
+  static constexpr double kMaxGyroTime_s = 1e7;
   std::shared_ptr<double> level_;
   double offset_;
   Engine engine_;
@@ -148,13 +162,17 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
   double step = 0.2 * (hi_end - center);
   double t_lock = 0.0;
   double limit = 1e4 * s.output_period_s();
+  int chunk = 16;
   for (int tries = 0; tries < 8 && t_lock == 0.0; ++tries) {
     s.set_level(center + step);
     bool reset = false;
     const double t0 = s.time_s();
-    const double t = s.decay_time(step, limit, reset);
+    const double t = s.decay_time(step, limit, reset, chunk);
     s.result.dwells.push_back({center + step, s.time_s() - t0, reset, reset ? s.time_s() - t0 : 0.0, "time constant"});
-    if (reset || t >= limit) {  // outside the band, or a band too slow to see: a smaller step, a longer wait
+    if (t < 0.0) {  // faster than the chunks: again from the centre, sample by sample
+      chunk = 1;
+      s.dwell(center, 50.0 * s.output_period_s(), false, "back to the centre");
+    } else if (reset || t >= limit) {  // outside the band, or a band too slow to see: a smaller step, a longer wait
       step *= 0.5;
       if (!reset) limit *= 4.0;
       s.dwell(center, 3.0 * std::max(t, 50.0 * s.output_period_s()), false, "back to the centre");

@@ -183,6 +183,10 @@ void check_report_path(const std::string& path) {
     throw InputError("--report: " + path + ": folder '" + dir.string() + "' does not exist");
   }
   if (std::filesystem::is_directory(p, ec)) throw InputError("--report: " + path + ": is a folder");
+  const std::filesystem::file_status st = std::filesystem::status(p, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw InputError("--report: " + path + ": not a regular file; foglab writes only regular files");
+  }
 }
 
 void write_report(const std::string& path, const ReportPage& page) {
