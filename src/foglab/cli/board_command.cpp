@@ -63,7 +63,7 @@ std::vector<std::pair<int, int>> pairs_to_run(const BoardCliOptions& o) {
 int run_board(const BoardCliOptions& o) {
   BoardConfig board = load_board_config(o.board_path);
   if (o.seed) {
-    if (*o.seed < 0) throw InputError("--seed: must be >= 0");
+    if (*o.seed < 0 || *o.seed > (std::int64_t{1} << 62)) throw InputError("--seed: must lie in [0, 2^62]");
     for (std::size_t i = 0; i < board.axes.size(); ++i) board.axes[i].noise.seed = *o.seed + static_cast<std::int64_t>(i);
   }
   const bool paper = o.procedure != "open-loop";
@@ -89,6 +89,11 @@ int run_board(const BoardCliOptions& o) {
 
   std::optional<BoardCharacterization> ch;
   if (open_loop) {
+    // Three DACs frozen in turn at L levels of T each: at most 1e7 s of gyro time, as the other procedures.
+    if (3.0 * o.levels * o.level_time_s > 1e7) {
+      throw InputError("--levels, --level-time: 3 x L x T = " + std::to_string(3.0 * o.levels * o.level_time_s) +
+                       " s of gyro time; at most 1e7 s");
+    }
     ch = characterize_board(board, {.levels = o.levels, .level_time_s = o.level_time_s});
     gyro_time_s += ch->gyro_time_s;
   }

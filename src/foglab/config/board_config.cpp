@@ -249,6 +249,7 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
 }
 
 BoardConfig load_board_config(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a board file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the board file");
   std::ostringstream text;

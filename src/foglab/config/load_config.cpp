@@ -199,6 +199,7 @@ GyroConfig parse_gyro_config(std::string_view toml_text, const std::string& sour
 }
 
 GyroConfig load_gyro_config(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a config file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the config file");
   std::ostringstream text;
