@@ -128,6 +128,17 @@ TEST(LoadConfig, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(text), "g.toml:6: crosstalk.table: model \"table\" needs a table file");
 }
 
+TEST(LoadConfig, KeepsTheLineOfEachKeyForLaterErrors) {
+  // kMinimal holds lines 1-4; [suppression] is line 5, its keys 6 and 7. A key not given falls back to its section.
+  const GyroConfig c = parse_gyro_config(std::string(kMinimal) + "[suppression]\nmethod = \"phase-jumps\"\n"
+                                                                  "jump_interval_s = 1e-6\n", "g.toml");
+  EXPECT_EQ(c.line_of("optics.wavelength_nm"), 4);
+  EXPECT_EQ(c.line_of("suppression.method"), 6);
+  EXPECT_EQ(c.line_of("suppression.jump_interval_s"), 7);
+  EXPECT_EQ(c.line_of("suppression.dither_amplitude_rad"), 5);
+  EXPECT_EQ(c.line_of("noise.seed"), 0);
+}
+
 TEST(LoadConfig, SuppressionSectionLoadsAndRejectsBadValues) {
   GyroConfig c = parse_gyro_config(std::string(kMinimal) + "[suppression]\nmethod = \"phase-jumps\"\n"
                                                             "jump_interval_s = 0.002\n", "g.toml");

@@ -274,6 +274,19 @@ TEST(RandomWalkModulation, RemovesTheDeadBandInTheSampleEngine) {
   EXPECT_NEAR(mean, phi, 4.0 * bound);
 }
 
+TEST(Suppression, AnIntervalTooShortIsRejectedWithItsFileLine) {
+  // [suppression] on lines 5-7 after a 4-line [optics]: the engine's check names the key's line.
+  const GyroConfig c = parse_gyro_config("[optics]\ncoil_length_m = 2200\ncoil_diameter_m = 0.12\nwavelength_nm = 1550\n"
+                                         "[suppression]\nmethod = \"phase-jumps\"\njump_interval_s = 1e-6\n",
+                                         "g.toml");
+  try {
+    PhaseEngine e(c, std::make_shared<ConstantRate>(0.0));
+    FAIL() << "a 1 us jump interval was accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("g.toml:7: suppression.jump_interval_s"), std::string::npos) << err.what();
+  }
+}
+
 TEST(Suppression, EachEngineRejectsTheMethodsItDoesNotRun) {
   GyroConfig c = test::linear_gyro(1e-3, RampReset::kBipolar);
   const auto rate = std::make_shared<ConstantRate>(0.0);

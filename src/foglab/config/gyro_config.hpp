@@ -4,7 +4,9 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
+#include <string_view>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -311,6 +313,14 @@ struct GyroConfig {
   SuppressionParams suppression;
 
   std::string source_file;          // the TOML file it came from ("" when built in code)
+  // The file line of each key given ("section.key") and of each section ("section"), for errors found after load.
+  std::map<std::string, long, std::less<>> source_lines;
+  // The line of `key`, else of its section, else 0.
+  long line_of(std::string_view key) const {
+    if (auto it = source_lines.find(key); it != source_lines.end()) return it->second;
+    if (auto it = source_lines.find(key.substr(0, key.find('.'))); it != source_lines.end()) return it->second;
+    return 0;
+  }
   CrosstalkTableData table_data;    // loaded when crosstalk.model == table
 
   // Calls f(section) for each section struct, in file order.

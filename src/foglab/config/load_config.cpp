@@ -138,6 +138,12 @@ GyroConfig from_table(const toml::table& root, const std::string& file, const st
     TomlLoader loader(table, S::kSection, file, line, base_dir);
     section.visit(loader);
     loader.reject_unknown_keys();
+    if (table != nullptr) {
+      config.source_lines[sname] = line;
+      for (const auto& [key, value] : *table) {
+        config.source_lines[sname + "." + std::string(key.str())] = static_cast<long>(value.source().begin.line);
+      }
+    }
   });
 
   for (const auto& [key, node] : root) {
@@ -172,17 +178,17 @@ GyroConfig from_table(const toml::table& root, const std::string& file, const st
 void validate_config(const GyroConfig& config) {
   const std::string& f = config.source_file;
   if (config.sample.skip_samples >= config.sample.samples_per_tau / 2) {
-    throw InputError(located_message(f, 0, "sample.skip_samples",
+    throw InputError(located_message(f, config.line_of("sample.skip_samples"), "sample.skip_samples",
                                      "must be less than half of sample.samples_per_tau (each tau holds two slots)"));
   }
   if (config.suppression.method == SuppressionMethod::kRandomWalkModulation &&
       config.sample.modulation == Modulation::kFourState) {
-    throw InputError(located_message(f, 0, "suppression.method",
+    throw InputError(located_message(f, config.line_of("suppression.method"), "suppression.method",
                                      "random-walk-modulation replaces sample.modulation, which is \"four-state\": "
                                      "choose one"));
   }
   if (config.crosstalk.model == CrosstalkModel::kTable && config.table_data.error_rad.size() < 2) {
-    throw InputError(located_message(f, 0, "crosstalk.table", "a table needs at least two rows"));
+    throw InputError(located_message(f, config.line_of("crosstalk.table"), "crosstalk.table", "a table needs at least two rows"));
   }
 }
 

@@ -49,7 +49,7 @@ BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBo
     Axis& a = axes_[i];
     FOGLAB_CHECK(applied[i] != nullptr, "every axis needs a rate source");
     if (c.crosstalk.model == CrosstalkModel::kCircuit) {
-      throw InputError(located_message(c.source_file, 0, "crosstalk.model",
+      throw InputError(located_message(c.source_file, c.line_of("crosstalk.model"), "crosstalk.model",
                                        "\"circuit\" crosstalk emerges in the sample engine only"));
     }
     a.drive_input = drive_input(c, a.derived, options.include_earth_rate);

@@ -33,7 +33,7 @@ Characterization characterize(const GyroConfig& config, EngineKind engine, const
   }
   if (engine == EngineKind::kPhase) {
     if (config.crosstalk.model == CrosstalkModel::kCircuit) {
-      throw InputError(located_message(config.source_file, 0, "crosstalk.model",
+      throw InputError(located_message(config.source_file, config.line_of("crosstalk.model"), "crosstalk.model",
                                        "\"circuit\" crosstalk emerges in the sample engine only (--engine sample)"));
     }
     const CrosstalkCodeTable table(config);

@@ -47,7 +47,7 @@ SuppressionKind suppression_kind(const GyroConfig& c) {
     case SuppressionMethod::kRandomDither: return SuppressionKind::kDither;
     case SuppressionMethod::kRandomWalkModulation: break;
   }
-  throw InputError(located_message(c.source_file, 0, "suppression.method",
+  throw InputError(located_message(c.source_file, c.line_of("suppression.method"), "suppression.method",
                                    "\"random-walk-modulation\" acts on the sample engine's modulation "
                                    "(--engine sample); the phase engine has none"));
 }
@@ -66,7 +66,7 @@ std::int64_t jump_interval_steps(const GyroConfig& c, double tau_s) {
   if (c.suppression.method != SuppressionMethod::kPhaseJumps) return 1;
   const double j = std::round(c.suppression.jump_interval_s / tau_s);
   if (!(j >= 2.0) || j > 1e15) {
-    throw InputError(located_message(c.source_file, 0, "suppression.jump_interval_s",
+    throw InputError(located_message(c.source_file, c.line_of("suppression.jump_interval_s"), "suppression.jump_interval_s",
                                      "must be at least two transit times (" + std::to_string(2.0 * tau_s) + " s)"));
   }
   return static_cast<std::int64_t>(j);
@@ -102,7 +102,7 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
       noise_buffer_(kBlock) {
   FOGLAB_CHECK(source_ != nullptr, "the phase engine needs a rate source");
   if (config.crosstalk.model == CrosstalkModel::kCircuit) {
-    throw InputError(located_message(config.source_file, 0, "crosstalk.model",
+    throw InputError(located_message(config.source_file, config.line_of("crosstalk.model"), "crosstalk.model",
                                      "\"circuit\" crosstalk emerges in the sample engine only (--engine sample)"));
   }
   const DriveInput in = drive_input(config, derived_, options.include_earth_rate);

@@ -52,17 +52,17 @@ void check_sample_config(const GyroConfig& c) {
   const std::string& f = c.source_file;
   const SuppressionMethod m = c.suppression.method;
   if (m != SuppressionMethod::kNone && m != SuppressionMethod::kRandomWalkModulation) {
-    throw InputError(located_message(f, 0, "suppression.method",
+    throw InputError(located_message(f, c.line_of("suppression.method"), "suppression.method",
                                      "\"" + std::string(enum_to_name(m)) + "\" runs on the phase engine only"));
   }
   if (effective_modulation(s.modulation, m) == Modulation::kFourState && s.samples_per_tau % 2 != 0) {
-    throw InputError(located_message(f, 0, "sample.samples_per_tau", "four-state modulation needs an even count"));
+    throw InputError(located_message(f, c.line_of("sample.samples_per_tau"), "sample.samples_per_tau", "four-state modulation needs an even count"));
   }
   if (s.skip_samples >= segment_length(c)) {
-    throw InputError(located_message(f, 0, "sample.skip_samples", "must be less than the samples of a segment"));
+    throw InputError(located_message(f, c.line_of("sample.skip_samples"), "sample.skip_samples", "must be less than the samples of a segment"));
   }
   if (s.bias_level_v >= s.adc_full_scale_v) {
-    throw InputError(located_message(f, 0, "sample.bias_level_v", "the bias level must lie inside the ADC range"));
+    throw InputError(located_message(f, c.line_of("sample.bias_level_v"), "sample.bias_level_v", "the bias level must lie inside the ADC range"));
   }
 }
 

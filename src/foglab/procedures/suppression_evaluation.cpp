@@ -105,7 +105,7 @@ SuppressionDesign suppression_design(const GyroConfig& config, EngineKind engine
     phase = characterize(plain, EngineKind::kSample, {}).predicted_phase;
   }
   if (!phase || !(phase->upper_rad > phase->lower_rad)) {
-    throw InputError(located_message(config.source_file, 0, "crosstalk.model",
+    throw InputError(located_message(config.source_file, config.line_of("crosstalk.model"), "crosstalk.model",
                                      "the gyro has no dead band: nothing for a suppression method to remove"));
   }
   const double ks = derive(config).sagnac_scale_s;
