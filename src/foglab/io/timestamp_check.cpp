@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "foglab/core/error.hpp"
+#include "foglab/core/median.hpp"
 
 namespace foglab {
 
@@ -53,8 +54,7 @@ void TimestampCheck::fix_reference() {
   std::vector<double> sorted;
   sorted.reserve(early_.size());
   for (const auto& e : early_) sorted.push_back(e.first);
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
-  r_.reference_interval_s = sorted[sorted.size() / 2];
+  r_.reference_interval_s = median(std::move(sorted));
   for (const auto& [dt, line] : early_) count_gap(dt, line);
   early_.clear();
   early_.shrink_to_fit();

@@ -7,6 +7,7 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/median.hpp"
 #include "foglab/io/trace_writer.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
@@ -120,12 +121,8 @@ double ramp_diffusion(const SweepRecord& rec, const ZeroOutputReading& raw, doub
     second.push_back(std::abs(y[i + 1] - 2.0 * y[i] + y[i - 1]));
   }
   if (first.size() < 8) return 0.0;
-  auto median = [](std::vector<double>& v) {
-    auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-  };
-  const double sigma_b = 1.4826 * std::min(median(first) / std::sqrt(2.0), median(second) / std::sqrt(6.0));
+  const double sigma_b =
+      1.4826 * std::min(median(std::move(first)) / std::sqrt(2.0), median(std::move(second)) / std::sqrt(6.0));
   return sigma_b * sigma_b * ks * ks * rec.block_s / (2.0 * tau * tau);
 }
 
@@ -223,9 +220,8 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
   // lock as a narrower band: it only starts the fit of the ramp density, which models them.
   r.diffusion_rad2_per_s = ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
-  model.set_diffusion(r.diffusion_rad2_per_s, start.scale);
-  const bool noisy = start.scale > 0.0 && model.locked_spread_rad(start.scale) >= SweptLoopModel::kMinSpreadRad;
-  model.set_diffusion(0.0, 0.0);
+  const bool noisy = start.scale > 0.0 &&
+                     model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
   if (r.raw.found && start.scale > 0.0) {
     r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100);
   }
@@ -235,9 +231,9 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
                            r.fit.params);
     r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30);
     r.fit_model = "noise-aware";
+    model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);  // for the exit time's spread below
   }
-  model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
-  r.locked_spread_rad = model.locked_spread_rad(r.fit.params.scale);
+  r.locked_spread_rad = model.locked_spread_rad(r.diffusion_rad2_per_s, r.fit.params.scale);
   r.fit_ok = std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement

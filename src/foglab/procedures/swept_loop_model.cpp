@@ -120,9 +120,9 @@ void SweptLoopModel::set_diffusion(double diffusion, double reference_scale) {
   reference_scale_ = reference_scale;
 }
 
-double SweptLoopModel::locked_spread_rad(double scale) const {
+double SweptLoopModel::locked_spread_rad(double diffusion, double scale) const {
   const double slope = std::max(std::abs(scale) * max_slope_, 1e-30);
-  return std::sqrt(diffusion_ * tau_s_ / slope);
+  return std::sqrt(diffusion * tau_s_ / slope);
 }
 
 std::vector<double> SweptLoopModel::predict(const SweepRecord& rec, SweptModelParams p, std::size_t first,
@@ -130,7 +130,7 @@ std::vector<double> SweptLoopModel::predict(const SweepRecord& rec, SweptModelPa
   last = std::min(last, rec.size());
   if (last <= first) return {};
   const SweptRecordView view{rec, first, last, initial_ramp_rad};
-  if (diffusion_ > 0.0 && locked_spread_rad(reference_scale_) >= kMinSpreadRad) return predict_density(view, p);
+  if (diffusion_ > 0.0 && locked_spread_rad(diffusion_, reference_scale_) >= kMinSpreadRad) return predict_density(view, p);
   return predict_deterministic(view, p);
 }
 
@@ -180,7 +180,7 @@ std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, Sw
   const RampReset arch = config_.loop.ramp_reset;
   const double span = arch == RampReset::kBipolar ? 2.0 * kTwoPi : kTwoPi;
   // Cells a third of the locked spread wide (between 128 and 2048 of them).
-  const double spread = locked_spread_rad(reference_scale_);
+  const double spread = locked_spread_rad(diffusion_, reference_scale_);
   const int cells = static_cast<int>(std::clamp(std::ceil(3.0 * span / spread), 128.0, 2048.0));
   const double s = p.scale;
   RampDensity density(arch, [&](double r) { return s * shape(r); }, cells, survival_out != nullptr);

@@ -58,8 +58,8 @@ class SweptLoopModel {
   // blocks keep this schedule (a cost smooth in the parameters).
   void prepare_schedule(const SweepRecord& record, std::size_t first, std::size_t last, double initial_ramp_rad,
                         SweptModelParams reference);
-  // sqrt(D tau / (s max|e0'|)): the locked ramp's standard deviation for scale s.
-  double locked_spread_rad(double scale) const;
+  // sqrt(D tau / (s max|e0'|)): the locked ramp's standard deviation for diffusion D and scale s.
+  double locked_spread_rad(double diffusion_rad2_per_s, double scale) const;
   static constexpr double kMinSpreadRad = 0.02;
 
   // The standard deviation (s) of the time of the first reset at or after block `from`, in blocks [first, last)

@@ -3,15 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "foglab/core/median.hpp"
+
 namespace foglab {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 // Least-squares slope of y against t over [i0, i1).
 double slope(const SweepRecord& r, std::size_t i0, std::size_t i1, const std::vector<double>& y) {
