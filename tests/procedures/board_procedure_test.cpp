@@ -44,7 +44,9 @@ void expect_recovered(const BoardCharacterization& c, const Matrix3& k, bool che
       const double err = std::abs(c.k_estimate[i][j] - k[i][j]);
       EXPECT_TRUE(err <= 0.1 * std::abs(k[i][j]) || err <= 0.05 * largest)
           << "k[" << i << "][" << j << "] = " << c.k_estimate[i][j] << " for " << k[i][j];
-      if (check_sd) EXPECT_LE(err, 4.0 * c.k_sd[i][j]) << i << j;
+      if (check_sd) {
+        EXPECT_LE(err, 4.0 * c.k_sd[i][j]) << i << j;
+      }
     }
   }
 }
@@ -136,7 +138,9 @@ TEST(BoardProcedure, PapersProcedureWithoutSelfTermShowsOnlyTheInjectorsBias) {
   const DerivedQuantities d = derive(b.axes[0]);
   const SweepRecord& rec = r.deadband.record;
   double bias = 0.0;
-  for (std::size_t i = 0; i < rec.size(); ++i) bias += (rec.output_rad_per_s[i] - rec.input_rad_per_s[i]) / rec.size();
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    bias += (rec.output_rad_per_s[i] - rec.input_rad_per_s[i]) / static_cast<double>(rec.size());
+  }
   const double amplitude = kTwoPi * k[0][1] / d.sagnac_scale_s;
   // J is uniform over each whole wrap; the partial wraps (at both ends and the slow one around zero injection, each
   // at most t_w = sqrt(4 pi tau / (K_s a)) long for the sweep rate a) move the mean by at most amplitude 3 t_w / T.

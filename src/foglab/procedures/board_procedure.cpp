@@ -48,7 +48,7 @@ BoardCharacterization characterize_board(const BoardConfig& b, const BoardCharac
   BoardCharacterization r;
   r.levels = o.levels;
   r.level_time_s = o.level_time_s > 0.0 ? o.level_time_s : default_level_time_s(b, o.levels);
-  BoardEngine e(b, at_rest(), {.include_earth_rate = true, .open_loop = true});
+  BoardEngine e(b, at_rest(), {.include_earth_rate = true, .injection = std::nullopt, .open_loop = true});
   // The level time in transit times of axis 0; the others make the same gyro time at their own tau.
   const auto steps = std::max<std::int64_t>(1, std::llround(r.level_time_s / e.derived(0).tau_s));
   for (int j = 0; j < kBoardAxes; ++j) {
