@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test bench run clean
+.PHONY: all deps configure build test bench soak run clean
 
 all: build
 
@@ -21,6 +21,9 @@ test: build
 
 bench: build
 	@$(BUILD_DIR)/bench/foglab_bench --benchmark_counters_tabular=true
+
+soak: build
+	@$(BUILD_DIR)/tests/foglab_soak
 
 run: build
 	@bash scripts/run-flagship $(BUILD_DIR)/foglab

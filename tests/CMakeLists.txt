@@ -11,3 +11,7 @@ foglab_add_test(analysis DEPS foglab::analysis foglab::io foglab::loop nlohmann_
 foglab_add_test(cli DEPS foglab::cli_lib nlohmann_json::nlohmann_json)
 foglab_add_test(report DEPS foglab::report)
 include(report/browser_tests.cmake)
+# The 24 h soak (issue 11): `make soak`, not part of ctest.
+add_executable(foglab_soak soak/phase_engine_soak.cpp)
+target_link_libraries(foglab_soak PRIVATE foglab::loop GTest::gtest_main)
+foglab_target_options(foglab_soak)

@@ -7,7 +7,7 @@ foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cp
 foglab_add_layer(stimulus SOURCES stimulus/rate_profile.cpp DEPS foglab::core)
 foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp loop/sample_engine.cpp
                  loop/characterize.cpp loop/drive_block.cpp loop/board_engine.cpp
-                 DEPS foglab::plant foglab::stimulus)
+                 DEPS foglab::plant foglab::stimulus fmt::fmt)
 foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/line_source.cpp io/log_reader.cpp io/delimited_log_reader.cpp io/json_lines_log_reader.cpp
                  io/npy_log_reader.cpp io/timestamp_check.cpp

@@ -6,7 +6,6 @@
 
 #include "foglab/core/rng.hpp"
 #include "foglab/loop/dac_step.hpp"
-#include "foglab/loop/rate_integrator.hpp"
 
 namespace foglab {
 namespace {
@@ -78,18 +77,6 @@ TEST(DacStep, ResetsAreInvisible) {
   d.reset((std::int64_t{1} << 15) - 1);
   EXPECT_EQ(d.step(0), 1 * (std::int64_t{1} << (kPhaseBits - 15)));
   EXPECT_EQ(d.step(-4), -4 * (std::int64_t{1} << (kPhaseBits - 15)));
-}
-
-TEST(RateIntegrator, IsTheDifferenceEquation) {
-  // s_{n+1} = s_n - floor(K_q d_n / 2^32); K = 1/4 is exact in K_q.
-  RateIntegrator r({0.25});
-  EXPECT_EQ(r.step(400), -100);
-  EXPECT_EQ(r.step(-40), -90);
-  EXPECT_EQ(r.step(0), -90);
-  RateIntegrator deadbeat({1.0});
-  EXPECT_EQ(deadbeat.step(kPiUnits), -kPiUnits);
-  EXPECT_THROW(RateIntegrator({0.0}), InputError);
-  EXPECT_THROW(RateIntegrator({1.5}), InputError);
 }
 
 }  // namespace

@@ -43,23 +43,25 @@ double wrap_into(LockArchitecture arch, double h, double u) {
 }
 
 // Integrates one linear piece of applied rate, Omega_in(s) = al + c s for s in [0, len), returning the change of u
-// without resets.
-double integrate_piece(LockArchitecture arch, double h, double T, double al, double c, double len, double& u) {
+// without resets. Each step counts against `budget` (steps left, shared by one model evaluation); at 0 the
+// integration stops and leaves budget negative.
+double integrate_piece(LockArchitecture arch, double h, double T, double al, double c, double len, double& u,
+                       long& budget) {
   const Range r = range_of(arch, h);
   auto exact = [&](double u0, double s, double a0) {
     return -(a0 + c * s) + c * T + (u0 + a0 - c * T) * std::exp(-s / T);
   };
   double unwrapped = 0.0;
   double done = 0.0;
-  int guard = 0;
-  while (done < len && guard++ < 1000000) {
+  while (done < len) {
+    if (--budget < 0) return unwrapped;
     const double a0 = al + c * done;
-    const double speed = std::abs(a0 + u) / T + std::abs(c) * 0.0;
+    const double speed = std::abs(a0 + u) / T;
     // Steps short enough that u moves by at most h/16 (resets are then caught one at a time).
     double step = len - done;
     if (speed > 0.0) step = std::min(step, std::max(0.0625 * h / speed, len * 1e-6));
     double next = exact(u, step, a0);
-    const bool over = arch == LockArchitecture::kBipolar ? next >= r.hi : next >= r.hi;
+    const bool over = next >= r.hi;
     const bool under = arch == LockArchitecture::kBipolar ? next <= r.lo : next < r.lo;
     if (over || under) {
       const double boundary = over ? r.hi : r.lo;
@@ -133,15 +135,15 @@ std::size_t piece_of(std::span<const double> t, double x) {
 
 // Integrates u from time x0 to x1 through the pieces of applied rate; returns the change of u without resets.
 double integrate_span(LockArchitecture arch, const SweptLockParams& p, std::span<const double> t,
-                      std::span<const double> a, double x0, double x1, double& u) {
+                      std::span<const double> a, double x0, double x1, double& u, long& budget) {
   double du = 0.0;
   double x = x0;
-  while (x < x1) {
+  while (x < x1 && budget >= 0) {
     const std::size_t j = piece_of(t, x);
     const double c = (a[j + 1] - a[j]) / (t[j + 1] - t[j]);
     const double end = (j + 2 < t.size() && t[j + 1] > x) ? std::min(x1, t[j + 1]) : x1;
     const double al = a[j] + c * (x - t[j]) + p.bias;
-    du += integrate_piece(arch, p.span, p.time_constant_s, al, c, end - x, u);
+    du += integrate_piece(arch, p.span, p.time_constant_s, al, c, end - x, u, budget);
     x = end;
   }
   return du;
@@ -207,18 +209,20 @@ std::optional<SteadyState> steady_state(double w, double h, double T, LockArchit
 }
 
 std::vector<double> swept_lock_model(const SweptLockParams& p, LockArchitecture arch, std::span<const double> t,
-                                     std::span<const double> a, const SweepStart& start) {
+                                     std::span<const double> a, const SweepStart& start, long max_steps) {
   FOGLAB_CHECK(t.size() == a.size() && t.size() >= 2, "model needs two samples");
-  FOGLAB_CHECK(p.span > 0.0 && p.time_constant_s > 0.0, "positive span and time constant");
+  FOGLAB_CHECK(p.span > 0.0 && p.time_constant_s > 0.0 && std::isfinite(p.span) && std::isfinite(p.time_constant_s),
+               "positive span and time constant");
   FOGLAB_CHECK(start.first_sample < t.size(), "start inside the record");
   const std::size_t n = t.size();
   const std::size_t i0 = start.first_sample;
   double x = left_edge(t, i0);
   double u = 0.0;
+  long budget = max_steps;
   if (start.after_reset && i0 >= 1) {
     const double tr = std::clamp(p.start_time_s, left_edge(t, i0 - 1), x);  // the fit keeps it inside
     u = after_reset(arch, p.span, start.at_upper);
-    integrate_span(arch, p, t, a, tr, x, u);
+    integrate_span(arch, p, t, a, tr, x, u, budget);
   } else {
     const std::size_t j = piece_of(t, x);
     const double c = (a[j + 1] - a[j]) / (t[j + 1] - t[j]);
@@ -227,7 +231,8 @@ std::vector<double> swept_lock_model(const SweptLockParams& p, LockArchitecture 
   std::vector<double> out(n - i0);
   for (std::size_t i = i0; i < n; ++i) {
     const double x1 = right_edge(t, i);
-    const double du = integrate_span(arch, p, t, a, x, x1, u);
+    const double du = integrate_span(arch, p, t, a, x, x1, u, budget);
+    if (budget < 0) return {};
     out[i - i0] = -(1.0 + p.scale_error) * p.time_constant_s * du / (x1 - x);
     x = x1;
   }
@@ -276,13 +281,21 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
   std::size_t far_used = 0;
   double window_eps = guess.scale_error;
   double far_sigma = 0.0;  // once known: the far blocks' residual rms
+  // The cost, +inf where the parameters leave the model's domain (h or T not positive and finite) or the model
+  // needs more than kStepsPerSample integration steps per sample (many resets per sample: not a lock's entry).
   auto residuals = [&](const Vec& v, Eigen::VectorXd& res) {
     const SweptLockParams p = unpack(v);
-    const auto m = swept_lock_model(p, arch, t.first(i0 + static_cast<std::size_t>(n) + 1 <= t.size()
-                                                          ? i0 + static_cast<std::size_t>(n) + 1 : t.size()),
-                                    a.first(std::min(a.size(), i0 + static_cast<std::size_t>(n) + 1)), start);
     const auto nf = static_cast<Eigen::Index>(use_far ? far.size() : 0);
     res.setZero(n + nf);
+    const double inf = std::numeric_limits<double>::infinity();
+    if (!v.allFinite() || !(p.span > 0.0) || !(p.time_constant_s > 0.0) || !std::isfinite(p.span) ||
+        !std::isfinite(p.time_constant_s)) {
+      return inf;
+    }
+    const std::size_t m_end = std::min(t.size(), i0 + static_cast<std::size_t>(n) + 1);
+    const auto m = swept_lock_model(p, arch, t.first(m_end), a.first(m_end), start,
+                                    kStepsPerSample * static_cast<long>(m_end - i0) + 4096);
+    if (m.empty()) return inf;
     // The model carries (1 + eps); the window is held at the eps of the stage's start (see below).
     const double window_scale = (1.0 + window_eps) / (1.0 + p.scale_error);
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -299,16 +312,22 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
       res(n + k) = (f.output - (1.0 + p.scale_error) * ss->output) / sigma;
       ++far_used;
     }
-    return res.squaredNorm();
+    const double cost = res.squaredNorm();
+    return std::isfinite(cost) ? cost : inf;
   };
   Vec v = pack(first);
   Eigen::VectorXd res;
   double cost = residuals(v, res);
+  SweptLockFit fit;
+  fit.start = start;
+  fit.end = end;
+  if (!std::isfinite(cost)) {
+    fit.failed = true;
+    return fit;
+  }
   const std::array<double, kParams> steps{1e-4 * guess.span, 1e-6, 1e-5, 1e-5, 1e-3};
   Eigen::MatrixXd jac;
   double lambda = 1e-3;
-  SweptLockFit fit;
-  fit.start = start;
   // Continuation: the sawtooth after the exit is a long oscillation whose phase the parameters move, so the cost
   // has many minima far from the lock. Fit the first eighth of the samples (entry and lock), then double the window.
   int far_passes = 0;
@@ -324,8 +343,10 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
       vp(j) += steps[static_cast<std::size_t>(j)];
       vm(j) -= steps[static_cast<std::size_t>(j)];
       Eigen::VectorXd rp, rm;
-      residuals(vp, rp);
-      residuals(vm, rm);
+      if (!std::isfinite(residuals(vp, rp)) || !std::isfinite(residuals(vm, rm))) {
+        fit.failed = true;  // the model's domain or its step budget ends within a difference step
+        return fit;
+      }
       jac.col(j) = -(rp - rm) / (2.0 * steps[static_cast<std::size_t>(j)]);  // d model / d v
     }
     // eps is measured by the far blocks only: in the window it would absorb the sawtooth's phase error after the

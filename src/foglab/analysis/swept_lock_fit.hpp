@@ -41,6 +41,12 @@ namespace foglab {
 
 enum class LockArchitecture { kBipolar, kCentered, kWrap };
 
+// The fit evaluates the model at most kStepsPerSample integration steps per sample of its window (a lock's entry
+// and exit need a few; a record with many resets per sample is no sweep through a band); a single evaluation of a
+// whole record at most kMaxModelSteps.
+inline constexpr long kStepsPerSample = 256;
+inline constexpr long kMaxModelSteps = 100'000'000;
+
 struct SweptLockParams {
   double bias = 0.0;             // rate units of the log (deg/h in the CLI)
   double scale_error = 0.0;      // eps
@@ -59,8 +65,10 @@ struct SweepStart {
 std::pair<double, double> static_band(const SweptLockParams& p, LockArchitecture arch);
 
 // Predicted outputs of samples start.first_sample .. n-1 (after_reset: t_r is clamped into the sample before).
+// Empty when the integration needs more than max_steps steps (each moves u by at most h/16 or catches one reset).
 std::vector<double> swept_lock_model(const SweptLockParams& p, LockArchitecture arch, std::span<const double> time_s,
-                                     std::span<const double> applied, const SweepStart& start);
+                                     std::span<const double> applied, const SweepStart& start,
+                                     long max_steps = kMaxModelSteps);
 
 // Where to start for a lock that the data show from sample `lock_first` on with a sweep of sign `sweep_sign`: the
 // `resets`-th last jump of the output by more than h/2 against the sweep before it (or the earliest, if fewer).
@@ -88,6 +96,7 @@ struct SweptLockFit {
   std::size_t far_blocks = 0;
   int iterations = 0;
   bool converged = false;
+  bool failed = false;  // the model could not follow the record (see kStepsPerSample): no result
 };
 
 // Needs at least 10 samples from start.first_sample; `guess` seeds bias, eps, h and T (t_r: the middle of the

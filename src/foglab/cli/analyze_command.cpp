@@ -52,7 +52,10 @@ struct Series {
 // With --gyro and a phase-domain crosstalk model: the dead-band procedures' own analysis (zero-output reading bounded
 // by resets, windowed fit of the swept loop with the gyro's tau, K_s and crosstalk shape) on block means of the log.
 std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, const Series& s) {
-  if (!has_phase_crosstalk(config.crosstalk) || s.output.size() < 64) return std::nullopt;
+  // The procedures' reading bounds the lock by the ramp's resets: a log without a `resets` column takes the log-only fit.
+  if (!has_phase_crosstalk(config.crosstalk) || s.output.size() < 64 || s.resets.size() != s.output.size()) {
+    return std::nullopt;
+  }
   const std::size_t m = std::max<std::size_t>(1, s.output.size() / 3000);
   SweepRecord rec;
   const double dt = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
@@ -165,6 +168,14 @@ int run_analyze(const AnalyzeOptions& o) {
   if (s.output.size() < 30) throw InputError(fmt::format("{}: {} samples; analyze needs at least 30", o.log.path,
                                                          s.output.size()));
   if (!o.profile.empty()) s.applied = applied_from_profile(o.profile, log.to_deg_per_h, s.time_s);
+  // A dead band is read from the output against an applied rate that crosses it: a log whose applied rate does not
+  // vary is no sweep (a static log is for `foglab allan`).
+  const auto [applied_min, applied_max] = std::minmax_element(s.applied.begin(), s.applied.end());
+  if (!(*applied_max > *applied_min)) {
+    throw InputError(fmt::format("{}: the applied rate is constant ({:.6g} deg/h): analyze reads a dead band from a "
+                                 "sweep of the applied rate (for a static log, use foglab allan)",
+                                 o.log.path, *applied_min));
+  }
 
   const std::size_t block_size = o.block > 0 ? o.block : std::max<std::size_t>(1, s.output.size() / 400);
   const auto blocks = block_averages(s.time_s, s.applied, s.output, block_size);
@@ -210,7 +221,7 @@ int run_analyze(const AnalyzeOptions& o) {
       const SweepStart start = find_sweep_start(s.output, blocks[zone->first_block].first, guess.span, sign, resets);
       if (start.first_sample + 10 > end) continue;
       SweptLockFit f = fit_swept_lock(s.time_s, s.applied, s.output, arch, guess, start, end, far_block);
-      if (!fit || f.residual_rms < fit->residual_rms) fit = f;
+      if (!f.failed && (!fit || f.residual_rms < fit->residual_rms)) fit = f;
       if (!start.after_reset) break;
     }
   }
@@ -315,7 +326,7 @@ int run_analyze(const AnalyzeOptions& o) {
       sweep.band_deg_per_h = {{fit->lower, fit->upper}};
       const std::vector<double> predicted = swept_lock_model(fit->value, arch, s.time_s, s.applied, fit->start);
       sweep.model_deg_per_h.assign(s.output.size(), std::numeric_limits<double>::quiet_NaN());
-      for (std::size_t i = fit->start.first_sample; i < std::min(fit->end, s.output.size()); ++i) {
+      for (std::size_t i = fit->start.first_sample; i < std::min(fit->end, s.output.size()) && !predicted.empty(); ++i) {
         sweep.model_deg_per_h[i] = predicted[i - fit->start.first_sample];
       }
     }

@@ -24,6 +24,8 @@ DerivedQuantities derive(const GyroConfig& config) {
   d.earth_rate_input_deg_per_h = rad_per_s_to_deg_per_h(earth_rate_input_rad_per_s(
       config.site.latitude_deg, config.mount.axis_azimuth_deg, config.mount.axis_elevation_deg));
   d.max_rate_deg_per_s = kPi / d.sagnac_scale_s * kDegPerRad;
+  d.phase_noise_rad_per_tau =
+      deg_per_sqrt_h_to_rad_per_sqrt_s(config.noise.arw_deg_per_sqrt_h) * d.sagnac_scale_s / std::sqrt(d.tau_s);
   d.steps_per_output = std::max<std::int64_t>(1, std::llround(1.0 / (config.loop.output_rate_hz * d.tau_s)));
   d.output_period_s = static_cast<double>(d.steps_per_output) * d.tau_s;
   return d;

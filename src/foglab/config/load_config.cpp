@@ -12,6 +12,7 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/config/crosstalk_table_csv.hpp"
+#include "foglab/config/derived.hpp"
 
 namespace foglab {
 namespace {
@@ -189,6 +190,19 @@ void validate_config(const GyroConfig& config) {
   }
   if (config.crosstalk.model == CrosstalkModel::kTable && config.table_data.error_rad.size() < 2) {
     throw InputError(located_message(f, config.line_of("crosstalk.table"), "crosstalk.table", "a table needs at least two rows"));
+  }
+  // The loop's error must stay inside the interferometer's unambiguous (-pi, pi): white phase noise of sigma_w per
+  // transit time leaves it with P < 1.3e-15 per step (8 sigma) only while sigma_w <= pi / 8.
+  const DerivedQuantities d = derive(config);
+  if (!(d.phase_noise_rad_per_tau <= kMaxPhaseNoiseRadPerTau)) {
+    const double max_arw = config.noise.arw_deg_per_sqrt_h * kMaxPhaseNoiseRadPerTau / d.phase_noise_rad_per_tau;
+    std::ostringstream os;
+    os.precision(3);
+    os << config.noise.arw_deg_per_sqrt_h << " deg/sqrt(h) is a phase noise of " << d.phase_noise_rad_per_tau
+       << " rad per transit time on this gyro; above pi/8 the loop's error leaves the interferometer's unambiguous "
+          "range (at most "
+       << max_arw << " deg/sqrt(h) here)";
+    throw InputError(located_message(f, config.line_of("noise.arw_deg_per_sqrt_h"), "noise.arw_deg_per_sqrt_h", os.str()));
   }
 }
 

@@ -15,15 +15,25 @@
 
 namespace foglab {
 
-// Throws InputError when |phi_s| exceeds the engines' range of 16 pi per transit time (the registers hold
-// |s| < 2^52; the closed loop itself is unambiguous only below pi).
-void check_sagnac_phase(double phi_s_rad);
+// The input range of a phase-domain loop. The loop settles where its feedback step cancels the input,
+// s = -(phi_s + e(R)), and the rate register holds s in [-pi, pi) (a step and the same step less 2 pi look alike to
+// the interferometer). With the white phase noise sigma_w per transit time on top, the loop stays unambiguous while
+//   |phi_s| <= pi - max|e| - 8 sigma_w
+// (a fringe slip then has P < 1.2e-15 per transit time). phi_s is the whole Sagnac phase of the input: applied
+// rate, earth rate and injected rate together.
+double max_input_phase_rad(double max_abs_crosstalk_rad, double noise_sigma_rad);
+// The same for a gyro: max|e| over its ramp range (the phase-domain crosstalk model), sigma_w of its [noise].
+double max_input_phase_rad(const GyroConfig& config);
+
+// Throws InputError when |phi_s| is beyond max_phi_s_rad; the message gives both as rates (K_s: the Sagnac scale).
+void check_sagnac_phase(double phi_s_rad, double max_phi_s_rad, double sagnac_scale_s);
 
 struct DriveInput {
   double tau_s = 0.0;
   double sagnac_scale_s = 0.0;
   double earth_rate_rad_per_s = 0.0;
   double noise_sigma_units = 0.0;
+  double max_phase_rad = 0.0;  // max_input_phase_rad of the gyro
 };
 
 // The gyro's drive parameters: its tau and K_s, the earth-rate component of [site]/[mount] (when included) and the

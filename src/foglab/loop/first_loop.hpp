@@ -5,6 +5,7 @@
 // reflects input at n.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -32,7 +33,9 @@ struct FirstLoop final {
   std::int64_t step(std::int64_t error_units) {
     const std::int64_t s = integrator.step(error_units);
     if (proportional_q == 0) return s;
-    return s - static_cast<std::int64_t>((static_cast<int128>(error_units) * proportional_q) >> 32);
+    // Saturated like the integrator's register: a ramp step stays in [-pi, pi).
+    return std::clamp(s - static_cast<std::int64_t>((static_cast<int128>(error_units) * proportional_q) >> 32),
+                      -kPiUnits, kPiUnits - 1);
   }
 
   Params params;

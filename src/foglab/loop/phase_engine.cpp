@@ -108,6 +108,7 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
   const DriveInput in = drive_input(config, derived_, options.include_earth_rate);
   earth_rate_rad_per_s_ = in.earth_rate_rad_per_s;
   noise_sigma_units_ = in.noise_sigma_units;
+  max_phase_rad_ = in.max_phase_rad;
   std::visit([&](auto& r) { dac_.reset(r.code()); }, ramp_);
   if (injected_) {
     const double g = (1.0 + config.injector.gain_error) * (1.0 + config.injector.adder_mismatch);
@@ -154,7 +155,7 @@ void PhaseEngine::kernel(R& ramp_state, std::int64_t count) {
   const std::int64_t base = affine_base_units_;
   const std::int64_t slope_q = affine_slope_q_;
   std::int64_t slope_acc = 0;
-  // |s| < 2^52 (run() keeps |phi_s| below 16 pi), so a block's sum of at most 2^11 steps fits in 64 bits.
+  // |s| <= pi = 2^47 (the rate register saturates), so a block's sum of at most 2^11 steps fits in 64 bits.
   std::int64_t sum_s = 0;
   std::int64_t resets = 0;
   std::int64_t net = 0;
@@ -245,16 +246,23 @@ void PhaseEngine::run(std::int64_t steps) {
     double rate0 = 0.0;
     double slope = 0.0;
     const bool affine = noise_sigma_units_ == 0.0 && source_->affine(time_s(), derived_.tau_s, rate0, slope);
+    // The injected rate adds to the Sagnac phase the loop must cancel: its magnitude reduces the input range.
+    double injected_rad_per_s = 0.0;
+    if (injected_) {
+      injected_->sample(time_s() + 0.5 * dn * derived_.tau_s, 0.0, std::span<double>(&injected_rad_per_s, 1));
+      injector_.set_rate_word(injector_rate_word(injected_rad_per_s / derived_.lsb_rate_rad_per_s));
+    }
+    const double max_phase = max_phase_rad_ - std::abs(injected_rad_per_s) * derived_.sagnac_scale_s;
+    const DriveInput in{derived_.tau_s, derived_.sagnac_scale_s, earth_rate_rad_per_s_, noise_sigma_units_, max_phase};
     if (affine) {
       rate0 += earth_rate_rad_per_s_;
-      check_sagnac_phase(rate0 * derived_.sagnac_scale_s);
-      check_sagnac_phase((rate0 + slope * dn) * derived_.sagnac_scale_s);
+      check_sagnac_phase(rate0 * derived_.sagnac_scale_s, max_phase, derived_.sagnac_scale_s);
+      check_sagnac_phase((rate0 + slope * dn) * derived_.sagnac_scale_s, max_phase, derived_.sagnac_scale_s);
       check_dither(std::max(std::abs(rate0), std::abs(rate0 + slope * dn)) * derived_.sagnac_scale_s);
       affine_base_units_ = std::llrint(rate0 * ks_units);
       affine_slope_q_ = std::llrint(slope * ks_units * 0x1.0p32);
       period_.sum_input_rad_per_s += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
     } else {
-      const DriveInput in{derived_.tau_s, derived_.sagnac_scale_s, earth_rate_rad_per_s_, noise_sigma_units_};
       period_.sum_input_rad_per_s +=
           fill_drive_block(*source_, in, time_s(), noise_, std::span<double>(rate_buffer_.data(), un),
                            std::span<double>(noise_buffer_.data(), un), std::span<std::int64_t>(drive_buffer_.data(), un));
@@ -263,11 +271,6 @@ void PhaseEngine::run(std::int64_t steps) {
         for (std::size_t i = 0; i < un; ++i) max_abs = std::max(max_abs, std::abs(rate_buffer_[i]));
         check_dither(max_abs * derived_.sagnac_scale_s);
       }
-    }
-    if (injected_) {
-      double omega = 0.0;
-      injected_->sample(time_s() + 0.5 * dn * derived_.tau_s, 0.0, std::span<double>(&omega, 1));
-      injector_.set_rate_word(injector_rate_word(omega / derived_.lsb_rate_rad_per_s));
     }
     if (suppression_ == SuppressionKind::kDither) {
       dither_.fill(step_, std::span<std::int64_t>(dither_buffer_.data(), un));

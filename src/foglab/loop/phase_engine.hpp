@@ -90,6 +90,7 @@ class PhaseEngine {
   DerivedQuantities derived_;
   RateSourcePtr source_;
   double earth_rate_rad_per_s_ = 0.0;
+  double max_phase_rad_ = 0.0;  // max_input_phase_rad of the gyro
   double noise_sigma_units_ = 0.0;
   GaussianStream noise_;
 

@@ -2,8 +2,13 @@
 //   s_{n+1} = s_n - K d_n
 // s and d in register units (2 pi = 2^48), K in (0, 1] held as the integer K_q = round(K 2^32), the product
 // taken in 128 bits and floored: s_{n+1} = s_n - floor(d_n K_q / 2^32). Output at n + 1 reflects input at n.
+// The register saturates at [-pi, pi) (one step of the ramp, as an FPGA's rate register of 2 pi full scale): the
+// interferometer cannot tell a step s from s - 2 pi, so a closed loop that works keeps |s| + |phi_s| far below pi
+// (the engines refuse inputs beyond that) and the bound only ever binds on a loop already out of range. It keeps
+// every ramp step below 2 pi in magnitude, which is what the ramp's single reset and the DAC code tables rely on.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -24,8 +29,10 @@ struct RateIntegrator final {
 
   void reset() { rate = 0; }
 
-  std::int64_t step(std::int64_t error_units) {
-    rate -= static_cast<std::int64_t>((static_cast<int128>(error_units) * gain_q) >> 32);
+  std::int64_t step(std::int64_t error_units) noexcept {
+    // |d| < 2^60 (the engines bound their inputs), so the product's top bits and the difference fit in 64 bits.
+    const std::int64_t next = rate - static_cast<std::int64_t>((static_cast<int128>(error_units) * gain_q) >> 32);
+    rate = std::clamp(next, -kPiUnits, kPiUnits - 1);
     return rate;
   }
 

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/median.hpp"
 #include "foglab/io/trace_writer.hpp"
+#include "foglab/loop/drive_block.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/sample_engine.hpp"
@@ -201,6 +204,9 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
 
 DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method) {
   const DerivedQuantities d = derive(c);
+  FOGLAB_CHECK(record.input_rad_per_s.size() == record.size() && record.output_rad_per_s.size() == record.size() &&
+                   record.resets.size() == record.size(),
+               "a sweep record needs input, output and resets for every block");
   DeadbandResult r;
   r.method = method;
   r.record = std::move(record);
@@ -234,7 +240,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);  // for the exit time's spread below
   }
   r.locked_spread_rad = model.locked_spread_rad(r.diffusion_rad2_per_s, r.fit.params.scale);
-  r.fit_ok = std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
+  r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
     const auto [mn, mx] = std::minmax_element(r.record.input_rad_per_s.begin(), r.record.input_rad_per_s.end());
@@ -258,6 +264,10 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
       r.fit_half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, timing);
       r.fit.bias_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, timing);
     }
+    // An uncertainty that is not a number is no estimate: the model-free reading stands instead.
+    r.fit_ok = std::isfinite(r.fit_half_width_sd_rad_per_s) && std::isfinite(r.fit.bias_sd_rad_per_s);
+  }
+  if (r.fit_ok) {
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
     r.upper_rad_per_s = r.fit_upper_rad_per_s;
     r.source = "fit";
@@ -277,6 +287,26 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   return r;
 }
 
+namespace {
+
+// The sweep's ends, with the true rate and the earth rate, inside the loop's unambiguous range (drive_block.hpp):
+// refused before any simulation, naming the options.
+void check_sweep_range(const GyroConfig& c, const DeadbandOptions& o) {
+  const DerivedQuantities d = derive(c);
+  const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+  const double max_rate = max_input_phase_rad(c) / d.sagnac_scale_s;
+  for (const double end : {o.from_rad_per_s, o.to_rad_per_s}) {
+    if (!(std::abs(end + offset) <= max_rate)) {
+      throw InputError(fmt::format("--from/--to: the sweep reaches {:.6g} deg/h (with the true and the earth rate), "
+                                   "beyond the closed loop's unambiguous range +-{:.6g} deg/h on this gyro",
+                                   rad_per_s_to_deg_per_h(end + offset),
+                                   rad_per_s_to_deg_per_h(std::max(0.0, max_rate))));
+    }
+  }
+}
+
+}  // namespace
+
 DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options) {
   const DeadbandOptions o = with_defaults(c, options);
   PhaseEngineOptions engine_options;
@@ -287,6 +317,7 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
     if (!(o.sweep_rate_rad_per_s2 > 0.0) || !std::isfinite(o.sweep_rate_rad_per_s2)) {
       throw InputError("--sweep-rate: must be positive");
     }
+    check_sweep_range(c, o);
     auto sweep = std::make_shared<SweepRate>(o.from_rad_per_s, o.to_rad_per_s, o.sweep_rate_rad_per_s2);
     duration = sweep->duration_s();
     engine_options.injected_rate = sweep;

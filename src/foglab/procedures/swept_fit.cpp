@@ -25,6 +25,22 @@ Eigen::VectorXd huber_weights(const Eigen::VectorXd& r, double c) {
   return w;
 }
 
+// The inverse of a symmetric positive semi-definite A through its scaled form C = D A D, D = diag(A)^(-1/2) (unit
+// diagonal, so the test is independent of the parameters' units): false when a diagonal is not positive or C is
+// singular to 1e-12 in its determinant (a parameter that the data do not determine).
+template <int N>
+bool scaled_inverse(const Eigen::Matrix<double, N, N>& a, Eigen::Matrix<double, N, N>& inverse) {
+  const Eigen::Matrix<double, N, 1> diag = a.diagonal();
+  if (!a.allFinite() || !(diag.minCoeff() > 0.0)) return false;
+  const Eigen::Matrix<double, N, 1> d = diag.cwiseSqrt().cwiseInverse();
+  const Eigen::Matrix<double, N, N> c = d.asDiagonal() * a * d.asDiagonal();
+  Eigen::Matrix<double, N, N> c_inv;
+  bool ok = false;
+  c.computeInverseWithCheck(c_inv, ok, 1e-12);
+  if (ok) inverse = d.asDiagonal() * c_inv * d.asDiagonal();
+  return ok;
+}
+
 }  // namespace
 
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial,
@@ -132,15 +148,21 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   const bool pinned = w.initial_ramp_span_rad <= 0.0 ||
                       std::abs(std::abs(x[2] - w.initial_ramp_rad) - w.initial_ramp_span_rad) < 1e-9 * (1.0 + w.initial_ramp_span_rad);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  bool invertible = false;
   if (pinned) {
-    const Eigen::Matrix2d a_inv = a.topLeftCorner<2, 2>().inverse();
-    cov.topLeftCorner<2, 2>() = a_inv * b.topLeftCorner<2, 2>() * a_inv;
+    Eigen::Matrix2d a_inv;
+    invertible = scaled_inverse<2>(a.topLeftCorner<2, 2>(), a_inv);
+    if (invertible) cov.topLeftCorner<2, 2>() = a_inv * b.topLeftCorner<2, 2>() * a_inv;
   } else {
-    const Eigen::Matrix3d a_inv = a.inverse();
-    cov = a_inv * b * a_inv;
+    Eigen::Matrix3d a_inv;
+    invertible = scaled_inverse<3>(a, a_inv);
+    if (invertible) cov = a_inv * b * a_inv;
   }
   fit.scale_sd = std::sqrt(std::max(cov(0, 0), 0.0));
   fit.bias_sd_rad_per_s = std::sqrt(std::max(cov(1, 1), 0.0));
+  fit.degenerate = !invertible || !std::isfinite(fit.scale_sd) || !std::isfinite(fit.bias_sd_rad_per_s) ||
+                   !x.allFinite() || !std::isfinite(fit.residual_rms_rad_per_s);
+  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = 0.0;
   return fit;
 }
 

@@ -35,6 +35,8 @@ struct SweptFit {
   FitWindow window;  // with the fitted initial ramp
   int iterations = 0;
   bool converged = false;
+  // The covariance was singular (a parameter the window does not determine) or the sds not finite: no estimate.
+  bool degenerate = false;
 };
 
 // noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it).
