@@ -4,17 +4,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
+#include <stdexcept>
+
+#include <stdlib.h>
 #include <string>
 
 namespace foglab::testing {
 
 class TempDir {
  public:
+  // A fresh private folder from mkdtemp (unique even across parallel test processes).
   TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("foglab_test_" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
+    std::string tmpl = (std::filesystem::temp_directory_path() / "foglab_test_XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + tmpl);
+    path_ = tmpl;
   }
   ~TempDir() {
     std::error_code ec;

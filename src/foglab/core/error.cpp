@@ -1,6 +1,10 @@
 #include "foglab/core/error.hpp"
 
+#include "foglab/core/safe_text.hpp"
+
 namespace foglab {
+
+InputError::InputError(const std::string& message) : std::runtime_error(printable(message, kMessageBytes)) {}
 
 std::string located_message(const std::string& file, long line, const std::string& key, const std::string& message) {
   std::string out;

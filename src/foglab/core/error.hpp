@@ -1,6 +1,8 @@
 // The three tiers of errors (STYLE.md point 9).
 //  - InputError: the user's input is wrong (config file, command line, log file). It carries a message that already
-//    names the file, line, key or argument; the CLI prints it as one line and exits with status 2.
+//    names the file, line, key or argument; the CLI prints it as one line and exits with status 2. The message is
+//    made printable() at construction (core/safe_text.hpp: control bytes escaped, at most kMessageBytes), so no
+//    message built from user text can write escape sequences to a terminal or run to megabytes.
 //  - InternalError: a broken invariant; the CLI exits with status 1.
 //  - FOGLAB_DEBUG_ASSERT: for hot loops only, compiled out in Release.
 #pragma once
@@ -13,7 +15,7 @@ namespace foglab {
 
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  explicit InputError(const std::string& message);
 };
 
 class InternalError : public std::logic_error {
