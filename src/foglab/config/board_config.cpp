@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -10,6 +9,7 @@
 #include "foglab/config/crosstalk_table_csv.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/input_file.hpp"
 
 namespace foglab {
 namespace {
@@ -176,7 +176,8 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
     std::filesystem::path path(**p.as_string());
     if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
     const std::string resolved = path.lexically_normal().string();
-    if (!std::filesystem::is_regular_file(resolved)) {
+    std::error_code ec;  // a symlink loop or a bad path is this message, not a filesystem_error
+    if (!std::filesystem::is_regular_file(resolved, ec)) {
       throw InputError(located_message(file, line_of(p), key, "cannot open the axis config " + resolved));
     }
     b.axis_paths[static_cast<std::size_t>(i)] = resolved;
@@ -249,14 +250,10 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
 }
 
 BoardConfig load_board_config(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a board file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the board file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_bounded_file(path, "board file", kMaxConfigFileBytes);
   std::string base = std::filesystem::path(path).parent_path().string();
   if (base.empty()) base = ".";
-  return parse_board_config(text.str(), path, base);
+  return parse_board_config(text, path, base);
 }
 
 }  // namespace foglab

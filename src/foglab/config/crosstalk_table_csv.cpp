@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <numeric>
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/input_file.hpp"
+#include "foglab/core/safe_text.hpp"
 
 namespace foglab {
 namespace {
@@ -21,8 +23,7 @@ std::string_view trim(std::string_view s) {
 }  // namespace
 
 CrosstalkTableData read_crosstalk_table_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the crosstalk table");
+  std::istringstream in(read_bounded_file(path, "crosstalk table", kMaxCrosstalkTableBytes));
   CrosstalkTableData data;
   std::string line;
   long lineno = 0;
@@ -49,7 +50,7 @@ CrosstalkTableData read_crosstalk_table_csv(const std::string& path) {
     auto parse = [&](std::string_view t, double& out, const char* col) {
       auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
       if (ec != std::errc() || p != t.data() + t.size() || !std::isfinite(out)) {
-        throw InputError(located_message(path, lineno, col, "'" + std::string(t) + "' is not a finite number"));
+        throw InputError(located_message(path, lineno, col, quote_input(t) + " is not a finite number"));
       }
     };
     parse(a, x, "ramp_phase_rad");

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -11,6 +10,8 @@
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/input_file.hpp"
+#include "foglab/core/safe_text.hpp"
 #include "foglab/config/crosstalk_table_csv.hpp"
 
 namespace foglab {
@@ -63,7 +64,7 @@ class TomlLoader {
         }
         choices += (choices.empty() ? "" : ", ") + std::string("\"") + std::string(name) + "\"";
       }
-      fail("\"" + text + "\" is not one of " + choices);
+      fail("\"" + printable(text, kQuotedFieldBytes) + "\" is not one of " + choices);
     } else if constexpr (std::is_integral_v<T>) {
       if (!node->is_integer()) fail("expected an integer");
       const std::int64_t x = **node->as_integer();
@@ -205,14 +206,10 @@ GyroConfig parse_gyro_config(std::string_view toml_text, const std::string& sour
 }
 
 GyroConfig load_gyro_config(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a config file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the config file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_bounded_file(path, "config file", kMaxConfigFileBytes);
   std::string base = std::filesystem::path(path).parent_path().string();
   if (base.empty()) base = ".";
-  return parse_gyro_config(text.str(), path, base);
+  return parse_gyro_config(text, path, base);
 }
 
 }  // namespace foglab

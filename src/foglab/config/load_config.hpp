@@ -10,6 +10,10 @@
 
 namespace foglab {
 
+// The largest gyro or board config read (read_bounded_file): a full config is a few kB; 1 MiB leaves room for
+// comments and long tables, and keeps toml++'s whole-file parse (about 50x the text in memory) small.
+inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
+
 GyroConfig load_gyro_config(const std::string& path);
 // The same from text; `source_name` stands for the file name in messages and relative paths resolve against
 // `base_dir`.

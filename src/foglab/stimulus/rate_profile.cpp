@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/input_file.hpp"
+#include "foglab/core/safe_text.hpp"
 
 namespace foglab {
 
@@ -80,8 +82,7 @@ void StepsRate::sample(double t0, double dt, std::span<double> out) const {
 }
 
 PiecewiseLinearRate read_rate_profile_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the rate profile");
+  std::istringstream in(read_bounded_file(path, "rate profile", kMaxRateProfileBytes));
   std::vector<double> t;
   std::vector<double> r;
   std::string line;
@@ -110,7 +111,7 @@ PiecewiseLinearRate read_rate_profile_csv(const std::string& path) {
       const std::string_view cell = cells[c];
       auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v[c]);
       if (ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v[c])) {
-        throw InputError(located_message(path, lineno, names[c], "'" + std::string(cell) + "' is not a finite number"));
+        throw InputError(located_message(path, lineno, names[c], quote_input(cell) + " is not a finite number"));
       }
     }
     if (!t.empty() && !(v[0] > t.back())) {

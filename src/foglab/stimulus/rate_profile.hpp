@@ -5,6 +5,7 @@
 //                      from a CSV with the header time_s,rate_deg_per_h
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,8 @@ class StepsRate final : public RateSource {
 
 // Throws InputError naming the file and line for anything but a header time_s,rate_deg_per_h and rows of finite
 // numbers with strictly increasing time.
+// The largest rate profile read: 64 MiB is over a million knots, far more than any table or sweep schedule needs.
+inline constexpr std::size_t kMaxRateProfileBytes = std::size_t{64} << 20;
 PiecewiseLinearRate read_rate_profile_csv(const std::string& path);
 
 }  // namespace foglab
