@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "foglab/core/error.hpp"
+#include "foglab/core/safe_text.hpp"
 #include "foglab/io/line_source.hpp"
 #include "foglab/io/log_reader_formats.hpp"
 
@@ -82,6 +83,7 @@ class DelimitedLogReader final : public LogReader {
         numeric = false;
       }
     });
+    check_column_count(names.size(), lines_.line_number());
     if (numeric) {
       for (std::size_t i = 0; i < names.size(); ++i) columns_.push_back(std::to_string(i));
       headerless_ = true;
@@ -95,7 +97,7 @@ class DelimitedLogReader final : public LogReader {
         for (std::size_t j = 0; j < i; ++j) {
           if (names[j] == names[i]) {
             throw InputError(located_message(path, lines_.line_number(), "header",
-                                             "column name '" + names[i] + "' appears twice"));
+                                             "column name " + quote_input(names[i]) + " appears twice"));
           }
         }
       }
@@ -105,7 +107,7 @@ class DelimitedLogReader final : public LogReader {
     values_.assign(columns_.size(), 0.0);
   }
 
-  std::size_t read(std::span<double> out) override {
+  std::size_t read_rows(std::span<double> out) override {
     if (wanted_once_ == false) {
       for (std::size_t c : selected_) wanted_[c] = 1;
       wanted_once_ = true;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foglab/core/error.hpp"
+#include "foglab/core/safe_text.hpp"
 #include "foglab/io/line_source.hpp"
 #include "foglab/io/log_reader_formats.hpp"
 
@@ -32,11 +33,12 @@ class JsonLinesLogReader final : public LogReader {
     for (const auto& [key, value] : j.items()) {
       if (value.is_number()) columns_.push_back(key);
     }
+    check_column_count(columns_.size(), number);
     if (columns_.empty()) throw InputError(located_message(path, number, "", "the first object has no numeric field"));
     lines_.unread();  // the first object is data too
   }
 
-  std::size_t read(std::span<double> out) override {
+  std::size_t read_rows(std::span<double> out) override {
     const std::size_t width = selected_.size();
     const std::size_t capacity = out.size() / width;
     row_lines_.clear();
@@ -51,7 +53,8 @@ class JsonLinesLogReader final : public LogReader {
         const std::string& key = columns_[selected_[c]];
         const auto it = j.find(key);
         if (it == j.end()) throw InputError(located_message(path_, number, key, "missing"));
-        if (!it->is_number()) throw InputError(located_message(path_, number, key, "not a number: " + it->dump()));
+        if (!it->is_number()) throw InputError(located_message(path_, number, key,
+                                                         "not a number: " + quote_input(it->dump())));
         const double v = it->get<double>();
         if (!std::isfinite(v)) throw InputError(located_message(path_, number, key, "not a finite number"));
         out[rows * width + c] = v;

@@ -1,5 +1,7 @@
 // Lines of a text file read in large chunks (no per-line allocation): next() hands out views that stay valid until
 // the following call, without the '\n' (and without a trailing '\r'), with their 1-based line number.
+// The file must be a regular file (core/input_file.hpp). A line longer than kMaxLineBytes is an InputError naming it:
+// a log row of a few hundred numbers is a few kB, and the buffer (which grows to hold one line) stays bounded.
 #pragma once
 
 #include <cstdio>
@@ -7,12 +9,16 @@
 #include <string_view>
 #include <vector>
 
+#include "foglab/core/input_file.hpp"
+
 namespace foglab {
 
 class LineSource {
  public:
-  explicit LineSource(const std::string& path);  // throws InputError when the file cannot be opened
-  ~LineSource();
+  static constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
+
+  // Throws InputError when the file cannot be opened or is not a regular file; `what` names it ("log").
+  explicit LineSource(const std::string& path, std::string_view what = "log");
   LineSource(const LineSource&) = delete;
   LineSource& operator=(const LineSource&) = delete;
 
@@ -26,9 +32,10 @@ class LineSource {
 
  private:
   bool refill();
+  [[noreturn]] void throw_line_too_long() const;
 
   std::string path_;
-  std::FILE* file_ = nullptr;
+  FilePtr file_;
   std::vector<char> buffer_;
   std::size_t begin_ = 0;
   std::size_t end_ = 0;

@@ -5,7 +5,11 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "foglab/core/error.hpp"
+#include "foglab/core/input_file.hpp"
+#include "foglab/core/safe_text.hpp"
 #include "foglab/io/log_reader_formats.hpp"
 
 namespace foglab {
@@ -23,8 +27,54 @@ std::size_t LogReader::column_index(std::string_view name_or_index, const std::s
   std::string known;
   for (std::size_t i = 0; i < columns_.size() && i < 20; ++i) known += (i ? ", " : "") + columns_[i];
   if (columns_.size() > 20) known += ", ...";
-  throw InputError(located_message(path_, 0, option,
-                                   "no column '" + std::string(name_or_index) + "' (columns: " + known + ")"));
+  throw InputError(
+      located_message(path_, 0, option, "no column " + quote_input(name_or_index) + " (columns: " + known + ")"));
+}
+
+void LogReader::check_column_count(std::size_t count, long line) const {
+  if (count > kMaxLogColumns) {
+    throw InputError(located_message(path_, line, "", std::to_string(count) + " columns, more than the " +
+                                                          std::to_string(kMaxLogColumns) + " a log may have"));
+  }
+}
+
+void LogReader::bound_values(std::vector<std::optional<ValueBound>> bounds) {
+  FOGLAB_CHECK(bounds.empty() || bounds.size() == selected_.size(), "one bound per selected column");
+  bounds_ = std::move(bounds);
+}
+
+void LogReader::throw_too_many_rows() const {
+  throw InputError(located_message(path_, 0, "", "more than " + std::to_string(max_rows_) +
+                                                     " rows, the limit for a log (--max-rows raises it)"));
+}
+
+void LogReader::limit_rows(std::size_t max_rows) {
+  max_rows_ = max_rows;
+  if (rows_hint() > max_rows_) throw_too_many_rows();
+}
+
+std::size_t LogReader::read(std::span<double> out) {
+  const std::size_t width = selected_.size();
+  FOGLAB_CHECK(width > 0, "select columns before read()");
+  // One row beyond the limit is asked for, so that a file of exactly max_rows rows passes and one more fails.
+  const std::size_t capacity = out.size() / width;
+  const std::size_t left = max_rows_ - rows_read_;
+  const std::size_t ask = left >= capacity ? capacity : left + 1;
+  const std::size_t rows = read_rows(out.first(ask * width));
+  rows_read_ += rows;
+  if (rows_read_ > max_rows_) throw_too_many_rows();
+  if (!bounds_.empty()) {
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t c = 0; c < width; ++c) {
+        const double v = out[r * width + c];
+        if (bounds_[c] && !(std::abs(v) <= bounds_[c]->max_abs)) {
+          throw InputError(located_message(path_, line_of(r), columns_[selected_[c]],
+                                           fmt::format("{:g} is out of range: {}", v, bounds_[c]->what)));
+        }
+      }
+    }
+  }
+  return rows;
 }
 
 void LogReader::select(std::vector<std::size_t> indices) {
@@ -42,24 +92,24 @@ double parse_log_number(std::string_view text, const std::string& path, long lin
   auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (t.empty()) throw InputError(located_message(path, line, column, "empty field"));
   if (ptr != t.data() + t.size() || ec == std::errc::invalid_argument) {
-    throw InputError(located_message(path, line, column, "'" + std::string(t) + "' is not a number"));
+    throw InputError(located_message(path, line, column, quote_input(t) + " is not a number"));
   }
   if (ec == std::errc::result_out_of_range || !std::isfinite(value)) {
-    throw InputError(located_message(path, line, column, "'" + std::string(t) + "' is not a finite number"));
+    throw InputError(located_message(path, line, column, quote_input(t) + " is not a finite number"));
   }
   return value;
 }
 
-std::unique_ptr<LogReader> open_log(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(located_message(path, 0, "", "no such file (or not a regular file)"));
-  }
-  if (std::filesystem::file_size(path, ec) == 0) throw InputError(located_message(path, 0, "", "empty file"));
+std::unique_ptr<LogReader> open_log(const std::string& path, std::size_t max_rows) {
+  // The readers open it again; this first look gives the one-line refusal of a folder, device, FIFO or empty file.
+  if (open_regular_file(path, "log").size == 0) throw InputError(located_message(path, 0, "", "empty file"));
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".npy") return open_npy_log(path);
-  if (ext == ".jsonl" || ext == ".ndjson") return open_json_lines_log(path);
-  return open_delimited_log(path);
+  std::unique_ptr<LogReader> reader;
+  if (ext == ".npy") reader = open_npy_log(path);
+  else if (ext == ".jsonl" || ext == ".ndjson") reader = open_json_lines_log(path);
+  else reader = open_delimited_log(path);
+  reader->limit_rows(max_rows);
+  return reader;
 }
 
 std::vector<std::vector<double>> read_all_columns(LogReader& reader) {

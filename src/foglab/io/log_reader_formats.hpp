@@ -10,6 +10,7 @@ namespace foglab {
 
 std::unique_ptr<LogReader> open_delimited_log(const std::string& path);
 std::unique_ptr<LogReader> open_json_lines_log(const std::string& path);
+// The header is checked against the file's actual size before anything is allocated for the shape it states.
 std::unique_ptr<LogReader> open_npy_log(const std::string& path);
 
 }  // namespace foglab

@@ -4,19 +4,33 @@
 //   descr '<f8' with shape (n, c)    columns "0".."c-1" (C order only)
 //   descr [('a', '<f8'), ...]        one column per field (scalar fields only)
 // Field types: f8 f4 i8 i4 i2 i1 u8 u4 u2 u1 ('<', '|' or '='; big-endian '>' is refused).
+// The header is untrusted: it may be at most kMaxNpyHeaderBytes, its literals nest at most kMaxNpyNesting deep,
+// its integers must fit in 63 bits, a 2-D shape at most kMaxLogColumns columns, and the records it states must be
+// in the file (checked against the file's size before any field or buffer is made).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "foglab/core/error.hpp"
+#include "foglab/core/input_file.hpp"
+#include "foglab/core/safe_text.hpp"
 #include "foglab/io/log_reader_formats.hpp"
 
 namespace foglab {
 namespace {
+
+// NumPy writes headers of ~100 bytes padded to 64; version 1.0 caps them at 65535 (a u16), and NumPy's own reader
+// refuses more than 10000 bytes by default (max_header_size, because it parses the header with literal_eval).
+// 64 KiB takes every header NumPy writes for a log of up to kMaxLogColumns fields.
+constexpr std::size_t kMaxNpyHeaderBytes = std::size_t{64} << 10;
+// The header needs 3 levels (dict > list of fields > field tuple); the parser recurses per level, so a bound keeps a
+// header of nested '(' from overflowing the stack.
+constexpr int kMaxNpyNesting = 8;
 
 // The subset of Python literals a .npy header uses.
 struct PyValue {
@@ -34,10 +48,10 @@ class PyLiteralParser {
     for (;;) {
       skip();
       if (peek() == '}') break;
-      PyValue key = value();
+      PyValue key = value(1);
       if (!std::holds_alternative<std::string>(key.v)) fail("dict key is not a string");
       expect(':');
-      out.emplace_back(std::get<std::string>(key.v), value());
+      out.emplace_back(std::get<std::string>(key.v), value(1));
       skip();
       if (peek() == ',') ++i_;
     }
@@ -57,7 +71,7 @@ class PyLiteralParser {
     if (peek() != c) fail(std::string("expected '") + c + "'");
     ++i_;
   }
-  PyValue value() {
+  PyValue value(int depth) {
     skip();
     const char c = peek();
     if (c == '\'' || c == '"') {
@@ -68,13 +82,14 @@ class PyLiteralParser {
       return out;
     }
     if (c == '(' || c == '[') {
+      if (depth >= kMaxNpyNesting) fail("nested deeper than " + std::to_string(kMaxNpyNesting) + " levels");
       const char close = c == '(' ? ')' : ']';
       ++i_;
       std::vector<PyValue> items;
       for (;;) {
         skip();
         if (peek() == close) break;
-        items.push_back(value());
+        items.push_back(value(depth + 1));
         skip();
         if (peek() == ',') ++i_;
         else if (peek() != close) fail("bad tuple or list");
@@ -86,7 +101,11 @@ class PyLiteralParser {
     if (s_.substr(i_, 5) == "False") return i_ += 5, PyValue{false};
     if (c >= '0' && c <= '9') {
       long long n = 0;
-      while (peek() >= '0' && peek() <= '9') n = n * 10 + (s_[i_++] - '0');
+      while (peek() >= '0' && peek() <= '9') {
+        const int digit = s_[i_++] - '0';
+        if (n > (std::numeric_limits<long long>::max() - digit) / 10) fail("integer too large");
+        n = n * 10 + digit;
+      }
       if (peek() == 'L') ++i_;
       return PyValue{n};
     }
@@ -159,10 +178,10 @@ double decode(const unsigned char* p, const Field& f) {
 class NpyLogReader final : public LogReader {
  public:
   explicit NpyLogReader(const std::string& path) : LogReader(path) {
-    file_ = std::fopen(path.c_str(), "rb");
-    if (!file_) throw InputError(located_message(path, 0, "", std::string("cannot open: ") + std::strerror(errno)));
+    RegularFile rf = open_regular_file(path, "log");
+    file_ = std::move(rf.file);
     unsigned char pre[12];
-    if (std::fread(pre, 1, 10, file_) != 10 || std::memcmp(pre, "\x93NUMPY", 6) != 0) {
+    if (std::fread(pre, 1, 10, file_.get()) != 10 || std::memcmp(pre, "\x93NUMPY", 6) != 0) {
       throw InputError(located_message(path, 0, "", "not a .npy file (bad magic)"));
     }
     const int major = pre[6];
@@ -171,43 +190,38 @@ class NpyLogReader final : public LogReader {
     if (major == 1) {
       header_len = pre[8] | (std::size_t{pre[9]} << 8);
     } else if (major == 2 || major == 3) {
-      if (std::fread(pre + 10, 1, 2, file_) != 2) throw InputError(located_message(path, 0, "", "truncated header"));
+      if (std::fread(pre + 10, 1, 2, file_.get()) != 2) {
+        throw InputError(located_message(path, 0, "", "truncated header"));
+      }
       header_len = pre[8] | (std::size_t{pre[9]} << 8) | (std::size_t{pre[10]} << 16) | (std::size_t{pre[11]} << 24);
       prefix = 12;
     } else {
       throw InputError(located_message(path, 0, "", "unsupported .npy version " + std::to_string(major)));
     }
+    if (header_len > kMaxNpyHeaderBytes) {
+      throw InputError(located_message(path, 0, "npy header", std::to_string(header_len) + " bytes, more than the " +
+                                                                   byte_size_text(kMaxNpyHeaderBytes) + " allowed"));
+    }
+    data_offset_ = prefix + header_len;
+    if (rf.size < data_offset_) throw InputError(located_message(path, 0, "", "truncated header"));
     std::string header(header_len, '\0');
-    if (header_len > (1u << 24) || std::fread(header.data(), 1, header_len, file_) != header_len) {
+    if (std::fread(header.data(), 1, header_len, file_.get()) != header_len) {
       throw InputError(located_message(path, 0, "", "truncated header"));
     }
-    parse_header(header);
-    data_offset_ = prefix + header_len;
-    std::fseek(file_, 0, SEEK_END);
-    const long size = std::ftell(file_);
-    std::fseek(file_, static_cast<long>(data_offset_), SEEK_SET);
-    const auto need = data_offset_ + rows_ * record_size_;
-    if (size < 0 || static_cast<std::size_t>(size) < need) {
-      throw InputError(located_message(path, 0, "", "truncated: the header promises " + std::to_string(rows_) +
-                                                        " records, the file holds " +
-                                                        std::to_string((static_cast<std::size_t>(size) - data_offset_) /
-                                                                       record_size_)));
-    }
+    parse_header(header, rf.size - data_offset_);
   }
-  ~NpyLogReader() override {
-    if (file_) std::fclose(file_);
-  }
+  ~NpyLogReader() override = default;
 
   std::size_t rows_hint() const override { return rows_; }
   // Record numbers are implicit: the last block began at record block_start_ + 1.
   long line_of(std::size_t r) const override { return static_cast<long>(block_start_ + r + 1); }
 
-  std::size_t read(std::span<double> out) override {
+  std::size_t read_rows(std::span<double> out) override {
     const std::size_t width = selected_.size();
     const std::size_t rows = std::min(out.size() / width, rows_ - done_);
     if (rows == 0) return 0;
     buffer_.resize(rows * record_size_);
-    if (std::fread(buffer_.data(), record_size_, rows, file_) != rows) {
+    if (std::fread(buffer_.data(), record_size_, rows, file_.get()) != rows) {
       throw InputError(located_message(path_, static_cast<long>(done_ + 1), "", "read error"));
     }
     for (std::size_t r = 0; r < rows; ++r) {
@@ -227,7 +241,9 @@ class NpyLogReader final : public LogReader {
   }
 
  private:
-  void parse_header(const std::string& header) {
+  // data_bytes: the bytes after the header. Everything the shape implies is checked against it before the fields
+  // are made, so a small file declaring (1, 100000000) costs nothing.
+  void parse_header(const std::string& header, std::uint64_t data_bytes) {
     PyLiteralParser parser(header, path_);
     const PyValue* descr = nullptr;
     const PyValue* shape = nullptr;
@@ -240,25 +256,29 @@ class NpyLogReader final : public LogReader {
     }
     auto fail = [&](const std::string& what) { return InputError(located_message(path_, 0, "npy header", what)); };
     if (!descr || !shape || !std::holds_alternative<std::vector<PyValue>>(shape->v)) throw fail("no descr or shape");
-    std::vector<std::size_t> dims;
+    std::vector<std::uint64_t> dims;  // the parser's integers are non-negative and below 2^63
     for (const PyValue& d : std::get<std::vector<PyValue>>(shape->v)) {
       if (!std::holds_alternative<long long>(d.v)) throw fail("bad shape");
-      dims.push_back(static_cast<std::size_t>(std::get<long long>(d.v)));
+      dims.push_back(static_cast<std::uint64_t>(std::get<long long>(d.v)));
     }
+    if (dims.empty()) throw fail("a 0-d array holds no log");
+    std::vector<Field> fields;
     if (std::holds_alternative<std::string>(descr->v)) {
       const Field f = parse_type(std::get<std::string>(descr->v), "", path_);
-      std::size_t width = 1;
-      if (dims.size() == 2) width = dims[1];
-      else if (dims.size() != 1) throw fail("a plain array must be 1-D or 2-D");
+      if (dims.size() > 2) throw fail("a plain array must be 1-D or 2-D");
       if (dims.size() == 2 && fortran && dims[1] > 1) throw fail("fortran_order arrays are not supported");
-      for (std::size_t c = 0; c < width; ++c) {
-        fields_.push_back({std::to_string(c), f.kind, f.size, c * f.size});
-      }
-      record_size_ = width * f.size;
+      const std::uint64_t width = dims.size() == 2 ? dims[1] : 1;
+      check_column_count(width, 0);
+      if (width == 0) throw fail("no columns");
+      record_size_ = static_cast<std::size_t>(width) * f.size;  // <= kMaxLogColumns * 8
+      check_records(dims[0], data_bytes);
+      for (std::size_t c = 0; c < width; ++c) fields.push_back({std::to_string(c), f.kind, f.size, c * f.size});
     } else if (std::holds_alternative<std::vector<PyValue>>(descr->v)) {
       if (dims.size() != 1) throw fail("a structured array must be 1-D");
+      const auto& items = std::get<std::vector<PyValue>>(descr->v);
+      check_column_count(items.size(), 0);
       std::size_t offset = 0;
-      for (const PyValue& item : std::get<std::vector<PyValue>>(descr->v)) {
+      for (const PyValue& item : items) {
         const auto* tuple = std::get_if<std::vector<PyValue>>(&item.v);
         if (!tuple || tuple->size() != 2 || !std::holds_alternative<std::string>((*tuple)[0].v) ||
             !std::holds_alternative<std::string>((*tuple)[1].v)) {
@@ -267,19 +287,31 @@ class NpyLogReader final : public LogReader {
         Field f = parse_type(std::get<std::string>((*tuple)[1].v), std::get<std::string>((*tuple)[0].v), path_);
         f.offset = offset;
         offset += f.size;
-        fields_.push_back(f);
+        fields.push_back(f);
       }
+      if (fields.empty()) throw fail("no columns");
       record_size_ = offset;
+      check_records(dims[0], data_bytes);
     } else {
       throw fail("bad descr");
     }
-    if (fields_.empty() || record_size_ == 0) throw fail("no columns");
-    rows_ = dims[0];
-    if (rows_ == 0) throw InputError(located_message(path_, 0, "", "no data rows (the array is empty)"));
+    rows_ = static_cast<std::size_t>(dims[0]);
+    fields_ = std::move(fields);
     for (const Field& f : fields_) columns_.push_back(f.name);
   }
 
-  std::FILE* file_ = nullptr;
+  // The shape's row count against the records the file holds: a division, so no product can wrap.
+  void check_records(std::uint64_t rows, std::uint64_t data_bytes) const {
+    if (rows == 0) throw InputError(located_message(path_, 0, "", "no data rows (the array is empty)"));
+    const std::uint64_t held = data_bytes / record_size_;
+    if (rows > held) {
+      throw InputError(located_message(path_, 0, "", "truncated: the header promises " + std::to_string(rows) +
+                                                         " records of " + std::to_string(record_size_) +
+                                                         " bytes, the file holds " + std::to_string(held)));
+    }
+  }
+
+  FilePtr file_;
   std::vector<Field> fields_;
   std::size_t record_size_ = 0;
   std::size_t data_offset_ = 0;
