@@ -260,7 +260,7 @@ int run_allan(const AllanOptions& o) {
 Command register_allan(CLI::App& root) {
   auto o = std::make_shared<AllanOptions>();
   CLI::App* app = root.add_subcommand("allan", "overlapping Allan deviation and IEEE 952 noise terms of a rate log");
-  add_log_options(*app, o->log, /*with_applied=*/false);
+  add_log_options(*app, o->log, /*with_applied=*/false, kDefaultAllanMaxRows);
   app->add_option("--taus", o->taus, "octave | decade (1-2-5) | all | a list of taus: 0.1,1,10 (s unless suffixed)")
       ->type_name("GRID");
   app->add_flag("--modified", o->modified, "also the modified Allan deviation (mdev_* fields)");

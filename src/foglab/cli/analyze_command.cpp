@@ -77,9 +77,10 @@ std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, cons
 }
 
 // Applied rate from a profile file (time_s or column 0, applied_deg_per_h or column 1), linear in between.
-std::vector<double> applied_from_profile(const std::string& path, double to_deg_per_h,
+// The profile is read under the log's limits (--max-rows, the rate and time bounds of log_options.hpp).
+std::vector<double> applied_from_profile(const std::string& path, const LogOptions& lo, double to_deg_per_h,
                                          const std::vector<double>& times) {
-  auto r = open_log(path);
+  auto r = open_log(path, lo.max_rows);
   auto pick = [&](const char* name, const char* index) {
     for (std::size_t i = 0; i < r->columns().size(); ++i) {
       if (r->columns()[i] == name) return i;
@@ -89,6 +90,7 @@ std::vector<double> applied_from_profile(const std::string& path, double to_deg_
   const std::size_t tc = pick("time_s", "0");
   const std::size_t ac = pick("applied_deg_per_h", "1");
   r->select({tc, ac});
+  r->bound_values({time_bound(), rate_bound(to_deg_per_h, lo.units)});
   std::vector<double> pt, pa;
   std::vector<double> block(2 * 4096);
   TimestampCheck check(path, r->columns()[tc]);
@@ -164,7 +166,7 @@ int run_analyze(const AnalyzeOptions& o) {
   }
   if (s.output.size() < 30) throw InputError(fmt::format("{}: {} samples; analyze needs at least 30", o.log.path,
                                                          s.output.size()));
-  if (!o.profile.empty()) s.applied = applied_from_profile(o.profile, log.to_deg_per_h, s.time_s);
+  if (!o.profile.empty()) s.applied = applied_from_profile(o.profile, o.log, log.to_deg_per_h, s.time_s);
 
   const std::size_t block_size = o.block > 0 ? o.block : std::max<std::size_t>(1, s.output.size() / 400);
   const auto blocks = block_averages(s.time_s, s.applied, s.output, block_size);
@@ -379,7 +381,7 @@ int run_analyze(const AnalyzeOptions& o) {
 Command register_analyze(CLI::App& root) {
   auto o = std::make_shared<AnalyzeOptions>();
   CLI::App* app = root.add_subcommand("analyze", "dead band, bias and scale factor from a recorded sweep");
-  add_log_options(*app, o->log, /*with_applied=*/true);
+  add_log_options(*app, o->log, /*with_applied=*/true, kDefaultAnalyzeMaxRows);
   app->add_option("--profile", o->profile, "applied-rate profile: time_s, applied_deg_per_h (or columns 0, 1)")
       ->type_name("FILE");
   app->add_option("--ramp-reset", o->ramp_reset, "reset architecture of the gyro (default: --gyro's, else bipolar)")

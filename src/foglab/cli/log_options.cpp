@@ -23,7 +23,8 @@ std::optional<std::size_t> find_name(const LogReader& r, const std::string& name
 
 }  // namespace
 
-void add_log_options(CLI::App& app, LogOptions& o, bool with_applied) {
+void add_log_options(CLI::App& app, LogOptions& o, bool with_applied, std::size_t default_max_rows) {
+  o.max_rows = default_max_rows;
   app.add_option("log", o.path, "log file: .csv/.tsv/.txt, .jsonl or .npy")->required()->type_name("LOG");
   app.add_option("--rate-col", o.rate_col,
                  with_applied ? "gyro output column, name or 0-based index (default rate_deg_per_h)"
@@ -39,7 +40,19 @@ void add_log_options(CLI::App& app, LogOptions& o, bool with_applied) {
   app.add_option("--gyro", o.gyro, "gyro configuration, for --units lsb")->type_name("GYRO.toml");
   app.add_option("--rate-hz", o.rate_hz, "nominal sample rate, for a missing or jittered time column")
       ->type_name("F");
+  app.add_option("--max-rows", o.max_rows,
+                 fmt::format("refuse a log of more rows than this (default {}; memory grows with it)",
+                             default_max_rows))
+      ->type_name("N");
 }
+
+ValueBound rate_bound(double to_deg_per_h, const std::string& units) {
+  const double bound = kMaxLogRateDegPerH / std::abs(to_deg_per_h);
+  const std::string in_deg_per_h = to_deg_per_h == 1.0 ? "" : fmt::format(" = {:g} deg/h", kMaxLogRateDegPerH);
+  return {bound, fmt::format("|rate| must not exceed {:g} {}{}, far beyond any gyro", bound, units, in_deg_per_h)};
+}
+
+ValueBound time_bound() { return {kMaxLogTimeS, fmt::format("|time| must not exceed {:g} s", kMaxLogTimeS)}; }
 
 double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path) {
   const RateUnit unit = parse_rate_unit(units, "--units");
@@ -58,10 +71,11 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
   if (o.rate_hz != 0.0 && !(o.rate_hz > 0.0 && std::isfinite(o.rate_hz))) {
     throw InputError("--rate-hz: must be a positive number");
   }
+  if (o.max_rows == 0) throw InputError("--max-rows: must be at least 1");
   OpenedLog log;
   log.to_deg_per_h = unit_to_deg_per_h(o.units, o.gyro);
   log.nominal_interval_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : 0.0;
-  log.reader = open_log(o.path);
+  log.reader = open_log(o.path, o.max_rows);
   const LogReader& r = *log.reader;
 
   if (o.time_col == "none") {
@@ -98,6 +112,15 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
   if (log.resets_column) selected.push_back(*log.resets_column);
   if (log.time_column) selected.push_back(*log.time_column);
   log.reader->select(selected);
+  std::vector<std::optional<ValueBound>> bounds;
+  const ValueBound rate = rate_bound(log.to_deg_per_h, o.units);
+  for (std::size_t i = 0; i < log.rate_columns.size(); ++i) bounds.emplace_back(rate);
+  if (log.applied_column) bounds.emplace_back(rate);
+  if (log.resets_column) {
+    bounds.emplace_back(ValueBound{kMaxLogResets, "a reset count must be an exact integer (|resets| <= 2^53)"});
+  }
+  if (log.time_column) bounds.emplace_back(time_bound());
+  log.reader->bound_values(std::move(bounds));
   return log;
 }
 

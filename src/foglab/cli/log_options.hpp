@@ -17,6 +17,23 @@
 
 namespace foglab::cli {
 
+// The bounds on a log's values, checked as each row is read (LogReader::bound_values) so that a finite but absurd
+// value is a bad row naming file:line:column instead of an overflow downstream.
+// Rates, after conversion to deg/h: 1e9 deg/h is 2.8e5 deg/s (770 rev/s), two orders above the fastest gyros and
+// rate tables (~1e3 deg/s). The Allan arithmetic stays finite far beyond it: the integrated angle of N samples is at
+// most N * 1e9 * tau0 deg/h s, and its squared differences summed over N terms stay below 1e70 for N = 1e12 rows and
+// tau0 = 1e4 s, against the 1.8e308 of a double.
+inline constexpr double kMaxLogRateDegPerH = 1e9;
+// Times: 1e13 s is 300000 years; a Unix time in seconds is 1.7e9. The time check squares intervals (jitter rms).
+inline constexpr double kMaxLogTimeS = 1e13;
+// A trace's reset count per sample is converted to an integer: it must be exact in a double (2^53).
+inline constexpr double kMaxLogResets = 9007199254740992.0;
+
+// Default --max-rows: allan keeps one double per sample and rate column (1e8 rows = 0.8 GB a column); analyze keeps
+// about four (time, output, applied, resets: 32 bytes a row, twice that while a vector grows), so 2e7 rows (~0.6 GB).
+inline constexpr std::size_t kDefaultAllanMaxRows = kDefaultMaxLogRows;
+inline constexpr std::size_t kDefaultAnalyzeMaxRows = 20'000'000;
+
 struct LogOptions {
   std::string path;
   std::string rate_col;     // comma-separated list for allan
@@ -25,9 +42,15 @@ struct LogOptions {
   std::string units = "deg/h";
   std::string gyro;         // a gyro config, for --units lsb
   double rate_hz = 0.0;
+  std::size_t max_rows = kDefaultMaxLogRows;
 };
 
-void add_log_options(CLI::App& app, LogOptions& options, bool with_applied);
+// Adds LOG and its options; --max-rows defaults to `default_max_rows`.
+void add_log_options(CLI::App& app, LogOptions& options, bool with_applied, std::size_t default_max_rows);
+
+// The bound of a rate column in the log's own unit (to_deg_per_h: the factor to deg/h; units: its name).
+ValueBound rate_bound(double to_deg_per_h, const std::string& units);
+ValueBound time_bound();
 
 // The reader with its columns selected in the order: rate columns, the applied column (when wanted), time (last).
 struct OpenedLog {

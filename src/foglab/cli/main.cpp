@@ -1,6 +1,8 @@
 // foglab: the command-line front end. Exit status (SPEC.md): 0 success, 2 bad usage or bad input (one line on
 // stderr naming the file, line, key or argument), 1 internal error. With --json stdout holds only the JSON object.
+// Every message printed goes through printable() (core/safe_text.hpp): one line, no terminal control bytes.
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -9,6 +11,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/safe_text.hpp"
 
 #ifndef FOGLAB_VERSION
 #define FOGLAB_VERSION "0.0.0"
@@ -38,7 +41,7 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + c.app->get_name();
     }
     if (!known) {
-      std::cerr << "foglab: error: unknown command '" << name << "' (commands: " << names << ")\n";
+      std::cerr << "foglab: error: unknown command " << foglab::quote_input(name) << " (commands: " << names << ")\n";
       return 2;
     }
   }
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "foglab: error: " << e.what() << '\n';
+    std::cerr << "foglab: error: " << foglab::printable(e.what(), foglab::kMessageBytes) << '\n';
     return 2;
   }
   try {
@@ -58,10 +61,14 @@ int main(int argc, char** argv) {
     }
     return 2;
   } catch (const foglab::InputError& e) {
-    std::cerr << "foglab: error: " << e.what() << '\n';
+    std::cerr << "foglab: error: " << foglab::printable(e.what(), foglab::kMessageBytes) << '\n';
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the filesystem refuses (a symlink loop, no permission): bad input, not a bug.
+    std::cerr << "foglab: error: " << foglab::printable(e.what(), foglab::kMessageBytes) << '\n';
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "foglab: internal error: " << e.what() << '\n';
+    std::cerr << "foglab: internal error: " << foglab::printable(e.what(), foglab::kMessageBytes) << '\n';
     return 1;
   }
 }
