@@ -54,8 +54,7 @@ TEST(HostileCli, SpecialFilesAsConfigOrLog) {
   TempDir d;
   expect_bad_input(run("info /dev/zero", d), "/dev/zero: is a character device, not a config file");
   expect_bad_input(run("allan /dev/zero --rate-hz 100", d), "/dev/zero: is a character device, not a log");
-  const std::string fifo = d.path("pipe.csv");
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string fifo = d.fifo("pipe.csv");
   expect_bad_input(run("allan " + fifo + " --rate-hz 100", d), "is a FIFO, not a log");
   expect_bad_input(run("info " + fifo, d), "is a FIFO, not a config file");
   const std::string xt = d.write("g.toml", kOptics + "[crosstalk]\nmodel = \"table\"\ntable = \"/dev/zero\"\n");
@@ -64,10 +63,7 @@ TEST(HostileCli, SpecialFilesAsConfigOrLog) {
 
 TEST(HostileCli, SymlinkLoopIsBadInputNotAnInternalError) {
   TempDir d;
-  const std::string a = d.path("a.toml");
-  const std::string b = d.path("b.toml");
-  ASSERT_EQ(::symlink(b.c_str(), a.c_str()), 0);
-  ASSERT_EQ(::symlink(a.c_str(), b.c_str()), 0);
+  const std::string a = d.symlink_loop("a.toml");
   expect_bad_input(run("info " + a, d), a + ": cannot open the config file: too many levels of symbolic links");
   expect_bad_input(run("allan " + a + " --rate-hz 100", d), "too many levels of symbolic links");
 }

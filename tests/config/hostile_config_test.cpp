@@ -56,10 +56,7 @@ TEST(HostileConfig, CrosstalkTableOnADeviceNamesTheKey) {
 
 TEST(HostileConfig, SymlinkLoopIsAnInputError) {
   TempDir d;
-  const std::string a = d.path("a.toml");
-  const std::string b = d.path("b.toml");
-  ASSERT_EQ(::symlink(b.c_str(), a.c_str()), 0);
-  ASSERT_EQ(::symlink(a.c_str(), b.c_str()), 0);
+  const std::string a = d.symlink_loop("a.toml");
   EXPECT_NE(error_of([&] { load_gyro_config(a); }).find("too many levels of symbolic links"), std::string::npos);
   EXPECT_NE(error_of([&] { load_board_config(a); }).find("too many levels of symbolic links"), std::string::npos);
   // As a board's axis file: the board's own message, not a filesystem_error.

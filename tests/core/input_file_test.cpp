@@ -54,18 +54,14 @@ TEST(InputFile, RefusesAFolder) {
 
 TEST(InputFile, RefusesAFifoWithoutBlocking) {
   TempDir d;
-  const std::string p = d.path("pipe");
-  ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
+  const std::string p = d.fifo("pipe");
   const std::string m = read_error(p);  // a blocking open would hang here: no writer ever comes
   EXPECT_NE(m.find("is a FIFO"), std::string::npos) << m;
 }
 
 TEST(InputFile, SymlinkLoopAndMissingFileAreInputErrors) {
   TempDir d;
-  const std::string a = d.path("a.toml");
-  const std::string b = d.path("b.toml");
-  ASSERT_EQ(::symlink(b.c_str(), a.c_str()), 0);
-  ASSERT_EQ(::symlink(a.c_str(), b.c_str()), 0);
+  const std::string a = d.symlink_loop("a.toml");
   std::string m = read_error(a);
   EXPECT_NE(m.find(a + ": cannot open the config file: too many levels of symbolic links"), std::string::npos) << m;
   m = read_error(d.path("missing.toml"));

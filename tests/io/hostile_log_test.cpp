@@ -171,13 +171,9 @@ TEST(LogLimits, ValueBoundsNameFileLineAndColumn) {
 TEST(HostileText, SpecialFilesAreRefused) {
   TempDir d;
   EXPECT_NE(error_of("/dev/zero").find("/dev/zero: is a character device, not a log"), std::string::npos);
-  const std::string fifo = d.path("pipe.csv");
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string fifo = d.fifo("pipe.csv");
   EXPECT_NE(error_of(fifo).find("is a FIFO, not a log"), std::string::npos);
-  const std::string a = d.path("a.csv");
-  const std::string b = d.path("b.csv");
-  ASSERT_EQ(::symlink(b.c_str(), a.c_str()), 0);
-  ASSERT_EQ(::symlink(a.c_str(), b.c_str()), 0);
+  const std::string a = d.symlink_loop("a.csv");
   EXPECT_NE(error_of(a).find("too many levels of symbolic links"), std::string::npos);
   EXPECT_NE(error_of(d.path("")).find("is a folder"), std::string::npos);
 }
@@ -197,6 +193,15 @@ TEST(HostileText, QuotedFieldsAreEscapedAndCut) {
   const std::string k = error_of(j);
   EXPECT_NE(k.find(":2: a: not a number: '\"\\u001b[2J"), std::string::npos) << k;  // JSON's own escape
   EXPECT_LT(k.size(), j.size() + 200);
+}
+
+// A deeply nested value where a number belongs: named by its type, not dumped (recursively) into the message.
+TEST(HostileText, DeeplyNestedJsonValueIsNamedNotDumped) {
+  TempDir d;
+  const auto j = d.write("deep.jsonl", "{\"a\": 1}\n{\"a\": " + std::string(400'000, '[') + std::string(400'000, ']') +
+                                           "}\n");
+  const std::string m = error_of(j);
+  EXPECT_NE(m.find(j + ":2: a: not a number: an array"), std::string::npos) << m.substr(0, 200);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <string>
 
 namespace foglab::testing {
@@ -34,6 +36,21 @@ class TempDir {
     return p;
   }
   std::string path(const std::string& name) const { return (path_ / name).string(); }
+
+  // Hostile files: NAME a symlink to NAME.loop, which links back to NAME; NAME a FIFO (opening it blocks). Their path.
+  std::string symlink_loop(const std::string& name) const {
+    const std::string a = path(name);
+    const std::string b = a + ".loop";
+    if (::symlink(b.c_str(), a.c_str()) != 0 || ::symlink(a.c_str(), b.c_str()) != 0) {
+      throw std::runtime_error("symlink failed in " + path_.string());
+    }
+    return a;
+  }
+  std::string fifo(const std::string& name) const {
+    const std::string p = path(name);
+    if (::mkfifo(p.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed for " + p);
+    return p;
+  }
 
  private:
   std::filesystem::path path_;

@@ -16,6 +16,13 @@ namespace {
 
 bool blank(std::string_view line) { return line.find_first_not_of(" \t") == std::string_view::npos; }
 
+// A non-number as a message shows it: a scalar quoted, an array or object by its type only (dump() recurses, and a
+// line of 500000 '[' would overflow the stack).
+std::string shown(const nlohmann::ordered_json& v) {
+  if (v.is_primitive()) return quote_input(v.dump());
+  return std::string(v.is_array() ? "an array" : "an object");
+}
+
 class JsonLinesLogReader final : public LogReader {
  public:
   explicit JsonLinesLogReader(const std::string& path) : LogReader(path), lines_(path) {
@@ -53,8 +60,7 @@ class JsonLinesLogReader final : public LogReader {
         const std::string& key = columns_[selected_[c]];
         const auto it = j.find(key);
         if (it == j.end()) throw InputError(located_message(path_, number, key, "missing"));
-        if (!it->is_number()) throw InputError(located_message(path_, number, key,
-                                                         "not a number: " + quote_input(it->dump())));
+        if (!it->is_number()) throw InputError(located_message(path_, number, key, "not a number: " + shown(*it)));
         const double v = it->get<double>();
         if (!std::isfinite(v)) throw InputError(located_message(path_, number, key, "not a finite number"));
         out[rows * width + c] = v;
