@@ -7,6 +7,7 @@
 // The header is untrusted: it may be at most kMaxNpyHeaderBytes, its literals nest at most kMaxNpyNesting deep,
 // its integers must fit in 63 bits, a 2-D shape at most kMaxLogColumns columns, and the records it states must be
 // in the file (checked against the file's size before any field or buffer is made).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -31,6 +32,7 @@ constexpr std::size_t kMaxNpyHeaderBytes = std::size_t{64} << 10;
 // The header needs 3 levels (dict > list of fields > field tuple); the parser recurses per level, so a bound keeps a
 // header of nested '(' from overflowing the stack.
 constexpr int kMaxNpyNesting = 8;
+constexpr std::size_t kReadBytes = std::size_t{4} << 20;
 
 // The subset of Python literals a .npy header uses.
 struct PyValue {
@@ -218,7 +220,9 @@ class NpyLogReader final : public LogReader {
 
   std::size_t read_rows(std::span<double> out) override {
     const std::size_t width = selected_.size();
-    const std::size_t rows = std::min(out.size() / width, rows_ - done_);
+    // At most kReadBytes of records per fread: the buffer stays small for a wide file (4096 columns x 8 bytes).
+    const std::size_t rows =
+        std::min({out.size() / width, rows_ - done_, std::max<std::size_t>(1, kReadBytes / record_size_)});
     if (rows == 0) return 0;
     buffer_.resize(rows * record_size_);
     if (std::fread(buffer_.data(), record_size_, rows, file_.get()) != rows) {
