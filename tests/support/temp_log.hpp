@@ -4,17 +4,22 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
+#include <stdexcept>
+
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <string>
 
 namespace foglab::testing {
 
 class TempDir {
  public:
+  // A fresh private folder from mkdtemp (unique even across parallel test processes).
   TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("foglab_test_" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
+    std::string tmpl = (std::filesystem::temp_directory_path() / "foglab_test_XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + tmpl);
+    path_ = tmpl;
   }
   ~TempDir() {
     std::error_code ec;
@@ -31,6 +36,21 @@ class TempDir {
     return p;
   }
   std::string path(const std::string& name) const { return (path_ / name).string(); }
+
+  // Hostile files: NAME a symlink to NAME.loop, which links back to NAME; NAME a FIFO (opening it blocks). Their path.
+  std::string symlink_loop(const std::string& name) const {
+    const std::string a = path(name);
+    const std::string b = a + ".loop";
+    if (::symlink(b.c_str(), a.c_str()) != 0 || ::symlink(a.c_str(), b.c_str()) != 0) {
+      throw std::runtime_error("symlink failed in " + path_.string());
+    }
+    return a;
+  }
+  std::string fifo(const std::string& name) const {
+    const std::string p = path(name);
+    if (::mkfifo(p.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed for " + p);
+    return p;
+  }
 
  private:
   std::filesystem::path path_;

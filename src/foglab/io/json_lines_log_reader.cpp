@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foglab/core/error.hpp"
+#include "foglab/core/safe_text.hpp"
 #include "foglab/io/line_source.hpp"
 #include "foglab/io/log_reader_formats.hpp"
 
@@ -14,6 +15,13 @@ namespace foglab {
 namespace {
 
 bool blank(std::string_view line) { return line.find_first_not_of(" \t") == std::string_view::npos; }
+
+// A non-number as a message shows it: a scalar quoted, an array or object by its type only (dump() recurses, and a
+// line of 500000 '[' would overflow the stack).
+std::string shown(const nlohmann::ordered_json& v) {
+  if (v.is_primitive()) return quote_input(v.dump());
+  return std::string(v.is_array() ? "an array" : "an object");
+}
 
 class JsonLinesLogReader final : public LogReader {
  public:
@@ -32,11 +40,12 @@ class JsonLinesLogReader final : public LogReader {
     for (const auto& [key, value] : j.items()) {
       if (value.is_number()) columns_.push_back(key);
     }
+    check_column_count(columns_.size(), number);
     if (columns_.empty()) throw InputError(located_message(path, number, "", "the first object has no numeric field"));
     lines_.unread();  // the first object is data too
   }
 
-  std::size_t read(std::span<double> out) override {
+  std::size_t read_rows(std::span<double> out) override {
     const std::size_t width = selected_.size();
     const std::size_t capacity = out.size() / width;
     row_lines_.clear();
@@ -51,7 +60,7 @@ class JsonLinesLogReader final : public LogReader {
         const std::string& key = columns_[selected_[c]];
         const auto it = j.find(key);
         if (it == j.end()) throw InputError(located_message(path_, number, key, "missing"));
-        if (!it->is_number()) throw InputError(located_message(path_, number, key, "not a number: " + it->dump()));
+        if (!it->is_number()) throw InputError(located_message(path_, number, key, "not a number: " + shown(*it)));
         const double v = it->get<double>();
         if (!std::isfinite(v)) throw InputError(located_message(path_, number, key, "not a finite number"));
         out[rows * width + c] = v;
