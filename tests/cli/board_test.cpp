@@ -145,7 +145,7 @@ TEST_F(BoardCli, BadInputIsExitTwoWithOneLine) {
   expect_bad_input("board " + (dir_ / "bad.toml").string() + " --json", "bad.toml:3: crosstalk.matrix_k");
   expect_bad_input("board " + board + " --target 0 --json", "--target and --injector go together");
   expect_bad_input("board " + board + " --target 1 --injector 1 --json", "two different axes");
-  expect_bad_input("board " + board + " --target 3 --injector 1 --json", "two different axes");
+  expect_bad_input("board " + board + " --target 3 --injector 1 --json", "--target: must be a whole number in [0, 2]");
   expect_bad_input("board " + board + " --procedure sideways --json", "--procedure");
   expect_bad_input("board " + board + " --procedure open-loop --levels 1 --json", "--levels");
   expect_bad_input("board " + board + " --procedure open-loop --level-time -1 --json", "--level-time");

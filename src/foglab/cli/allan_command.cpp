@@ -18,6 +18,7 @@
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/log_options.hpp"
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/quantity.hpp"
@@ -162,7 +163,6 @@ nlohmann::ordered_json axis_json(const std::string& column, const IntegratedAngl
 }
 
 int run_allan(const AllanOptions& o) {
-  if (!(o.confidence > 0.0 && o.confidence < 1.0)) throw InputError("--confidence: must lie in (0, 1)");
   check_report_option(o.report);
   const TauChoice taus = parse_taus(o.taus);
   OpenedLog log = open_rate_log(o.log, /*want_applied=*/false);
@@ -264,8 +264,11 @@ Command register_allan(CLI::App& root) {
   app->add_option("--taus", o->taus, "octave | decade (1-2-5) | all | a list of taus: 0.1,1,10 (s unless suffixed)")
       ->type_name("GRID");
   app->add_flag("--modified", o->modified, "also the modified Allan deviation (mdev_* fields)");
+  // Up to 1 - 1e-6 (4.9 sigma): beyond, (1 + P) / 2 rounds toward 1 in double and the chi-square quantile of the
+  // interval's lower end overflows (0.9999999999999999 did).
   app->add_option("--confidence", o->confidence, "two-sided confidence of the intervals (default 0.683)")
-      ->type_name("P");
+      ->type_name("P")
+      ->check(number_in({.min = 0.0, .max = 0.999999, .min_open = true}));
   add_output_options(*app, o->common);
   add_report_options(*app, o->report);
   return {app, [o] { return run_allan(*o); }};

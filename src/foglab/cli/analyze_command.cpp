@@ -24,6 +24,7 @@
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/log_options.hpp"
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/config/load_config.hpp"
@@ -40,7 +41,7 @@ struct AnalyzeOptions {
   LogOptions log;
   std::string profile;
   std::string ramp_reset;
-  std::size_t block = 0;
+  std::int64_t block = 0;  // 0: 1/400 of the log
   double z = 4.0;
 };
 
@@ -133,7 +134,6 @@ LockArchitecture architecture(const AnalyzeOptions& o) {
 nlohmann::ordered_json or_null(bool ok, double v) { return ok ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 
 int run_analyze(const AnalyzeOptions& o) {
-  if (!(o.z > 0.0 && std::isfinite(o.z))) throw InputError("--z: must be a positive number");
   check_report_option(o.report);
   const LockArchitecture arch = architecture(o);
   OpenedLog log = open_rate_log(o.log, /*want_applied=*/o.profile.empty(), /*allow_several_rates=*/false);
@@ -166,7 +166,13 @@ int run_analyze(const AnalyzeOptions& o) {
                                                          s.output.size()));
   if (!o.profile.empty()) s.applied = applied_from_profile(o.profile, log.to_deg_per_h, s.time_s);
 
-  const std::size_t block_size = o.block > 0 ? o.block : std::max<std::size_t>(1, s.output.size() / 400);
+  // The zero-output interval is a run of blocks around a seed block: at least 3 blocks.
+  if (o.block > 0 && static_cast<std::size_t>(o.block) > s.output.size() / 3) {
+    throw InputError(fmt::format("--block: {} samples per block leave fewer than 3 blocks of the log's {} samples",
+                                 o.block, s.output.size()));
+  }
+  const std::size_t block_size =
+      o.block > 0 ? static_cast<std::size_t>(o.block) : std::max<std::size_t>(1, s.output.size() / 400);
   const auto blocks = block_averages(s.time_s, s.applied, s.output, block_size);
   const auto zone = zero_output_interval(blocks, o.z);
 
@@ -384,8 +390,15 @@ Command register_analyze(CLI::App& root) {
       ->type_name("FILE");
   app->add_option("--ramp-reset", o->ramp_reset, "reset architecture of the gyro (default: --gyro's, else bipolar)")
       ->check(CLI::IsMember({"wrap", "centered", "bipolar"}));
-  app->add_option("--block", o->block, "samples per block average (default: 1/400 of the log)")->type_name("N");
-  app->add_option("--z", o->z, "flatness criterion in standard errors (default 4)")->type_name("Z");
+  // A block of up to 1e12 samples: far beyond any log that fits in memory (three doubles per sample are kept).
+  app->add_option("--block", o->block, "samples per block average (default: 1/400 of the log)")
+      ->type_name("N")
+      ->check(whole_number_in(1, 1'000'000'000'000));
+  // Blocks within z standard errors count as flat. Beyond 10 se a Gaussian block is never rejected (p < 1e-23)
+  // while the sweep's slope merges into the plateau: a larger z only hides the band (and 1e308 overflowed).
+  app->add_option("--z", o->z, "flatness criterion in standard errors, (0, 10] (default 4)")
+      ->type_name("Z")
+      ->check(number_in({.min = 0.0, .max = 10.0, .min_open = true}));
   add_output_options(*app, o->common);
   add_report_options(*app, o->report);
   return {app, [o] { return run_analyze(*o); }};

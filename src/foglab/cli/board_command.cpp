@@ -12,6 +12,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/config/board_config.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
@@ -54,16 +55,36 @@ std::vector<std::pair<int, int>> pairs_to_run(const BoardCliOptions& o) {
   if (o.target || o.injector) {
     if (!o.target || !o.injector) throw InputError("--target and --injector go together");
     if (o.all_pairs) throw InputError("--all-pairs: not with --target/--injector");
+    if (*o.target == *o.injector) throw InputError("--target and --injector: two different axes among 0, 1, 2");
     return {{*o.target, *o.injector}};
   }
   if (o.all_pairs) return {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}};
   return {{0, 1}, {1, 2}, {2, 0}};
 }
 
+// The sweep of each pair's target axis, from --from/--to/--sweep-rate in that axis's units (lsb differs by axis).
+DeadbandOptions sweep_options(const BoardConfig& board, int target, const BoardCliOptions& o) {
+  const DerivedQuantities d = derive(board.axes[static_cast<std::size_t>(target)]);
+  DeadbandOptions dopt;
+  if (!o.from.empty() || !o.to.empty()) {
+    if (o.from.empty() || o.to.empty()) throw InputError("--from and --to go together");
+    dopt.from_rad_per_s = parse_rate_arg(o.from, "--from", d);
+    dopt.to_rad_per_s = parse_rate_arg(o.to, "--to", d);
+    const double earth = deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+    check_unambiguous_rate(dopt.from_rad_per_s + earth, "--from", o.from, d);
+    check_unambiguous_rate(dopt.to_rad_per_s + earth, "--to", o.to, d);
+    if (dopt.from_rad_per_s == dopt.to_rad_per_s) throw InputError("--from and --to: must differ");
+  }
+  if (!o.sweep_rate.empty()) {
+    dopt.sweep_rate_rad_per_s2 = parse_rate_arg(o.sweep_rate, "--sweep-rate", d);
+    if (!(dopt.sweep_rate_rad_per_s2 > 0.0)) throw InputError("--sweep-rate: must be positive ((deg/h)/s)");
+  }
+  return dopt;
+}
+
 int run_board(const BoardCliOptions& o) {
   BoardConfig board = load_board_config(o.board_path);
   if (o.seed) {
-    if (*o.seed < 0 || *o.seed > (std::int64_t{1} << 62)) throw InputError("--seed: must lie in [0, 2^62]");
     for (std::size_t i = 0; i < board.axes.size(); ++i) board.axes[i].noise.seed = *o.seed + static_cast<std::int64_t>(i);
   }
   const bool paper = o.procedure != "open-loop";
@@ -72,6 +93,9 @@ int run_board(const BoardCliOptions& o) {
     throw InputError("--target, --injector, --all-pairs, --from, --to, --sweep-rate: only with the paper's procedure");
   }
   const auto pairs = paper ? pairs_to_run(o) : std::vector<std::pair<int, int>>{};
+  // Every sweep's options before the first run: a bad --from fails at once, not after the open-loop part.
+  std::vector<DeadbandOptions> sweeps;
+  for (const auto& pair : pairs) sweeps.push_back(sweep_options(board, pair.first, o));
 
   nlohmann::ordered_json j;
   j["board"] = board.name;
@@ -98,20 +122,8 @@ int run_board(const BoardCliOptions& o) {
     gyro_time_s += ch->gyro_time_s;
   }
   std::vector<InterAxisResult> inter;
-  for (const auto& [t, i] : pairs) {
-    const DerivedQuantities d = derive(board.axes[static_cast<std::size_t>(t)]);
-    DeadbandOptions dopt;
-    if (!o.from.empty() || !o.to.empty()) {
-      if (o.from.empty() || o.to.empty()) throw InputError("--from and --to go together");
-      dopt.from_rad_per_s = parse_rate_arg(o.from, "--from", d);
-      dopt.to_rad_per_s = parse_rate_arg(o.to, "--to", d);
-      if (dopt.from_rad_per_s == dopt.to_rad_per_s) throw InputError("--from and --to: must differ");
-    }
-    if (!o.sweep_rate.empty()) {
-      dopt.sweep_rate_rad_per_s2 = parse_rate_arg(o.sweep_rate, "--sweep-rate", d);
-      if (!(dopt.sweep_rate_rad_per_s2 > 0.0)) throw InputError("--sweep-rate: must be positive ((deg/h)/s)");
-    }
-    inter.push_back(run_inter_axis(board, t, i, dopt));
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    inter.push_back(run_inter_axis(board, pairs[p].first, pairs[p].second, sweeps[p]));
     gyro_time_s += inter.back().deadband.gyro_time_s;
   }
 
@@ -239,12 +251,16 @@ Command register_board(CLI::App& root) {
   auto o = std::make_shared<BoardCliOptions>();
   CLI::App* app = root.add_subcommand("board", "three-axis board: inter-axis crosstalk matrix and dead bands");
   app->add_option("board", o->board_path, "board configuration (TOML)")->required()->type_name("BOARD.toml");
-  app->add_option("--seed", o->seed, "override every axis's [noise] seed (axis i gets seed + i)")->type_name("N");
+  add_seed_option(*app, o->seed, std::int64_t{1} << 62, "override every axis's [noise] seed (axis i gets seed + i)");
   add_output_options(*app, o->common);
   app->add_option("--procedure", o->procedure, "both | paper | open-loop")
       ->check(CLI::IsMember({"both", "paper", "open-loop"}));
-  app->add_option("--target", o->target, "paper's procedure: the axis under test (0, 1, 2)")->type_name("I");
-  app->add_option("--injector", o->injector, "paper's procedure: the axis whose DAC injects")->type_name("J");
+  app->add_option("--target", o->target, "paper's procedure: the axis under test (0, 1, 2)")
+      ->type_name("I")
+      ->check(whole_number_in(0, kBoardAxes - 1));
+  app->add_option("--injector", o->injector, "paper's procedure: the axis whose DAC injects")
+      ->type_name("J")
+      ->check(whole_number_in(0, kBoardAxes - 1));
   app->add_flag("--all-pairs", o->all_pairs, "paper's procedure on all six (target, injector) pairs");
   app->add_option("--levels", o->levels, "open loop: DAC levels per axis")->type_name("L");
   app->add_option("--level-time", o->level_time_s, "open loop: gyro time per level, s (0: from the noise)")

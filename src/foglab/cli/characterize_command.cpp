@@ -10,6 +10,7 @@
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/report_options.hpp"
+#include "foglab/cli/run_time_estimate.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/loop/characterize.hpp"
@@ -24,6 +25,7 @@ struct CharacterizeCliOptions {
   int points = 64;
   std::int64_t taus = 200;
   std::string engine = "sample";
+  bool allow_long = false;
 };
 
 int run_characterize(const CharacterizeCliOptions& o) {
@@ -31,6 +33,11 @@ int run_characterize(const CharacterizeCliOptions& o) {
   const DerivedQuantities d = derive(config);
   check_report_option(o.report);
   const EngineKind kind = o.engine == "phase" ? EngineKind::kPhase : EngineKind::kSample;
+  // The sample engine runs P x N transit times (1e6 x 1e8 at most); the phase engine reads its table per code.
+  if (kind == EngineKind::kSample) {
+    check_run_time("characterize", "--taus", static_cast<double>(o.points) * static_cast<double>(o.taus), kind,
+                   config, o.allow_long, o.common.quiet);
+  }
   const Characterization c = characterize(config, kind, {.points = o.points, .taus_per_point = o.taus});
   const double lower = rad_per_s_to_deg_per_h(c.predicted_rate_rad_per_s.lower_rad);
   const double upper = rad_per_s_to_deg_per_h(c.predicted_rate_rad_per_s.upper_rad);
@@ -79,6 +86,7 @@ Command register_characterize(CLI::App& root) {
   app->add_option("--points", o->points, "ramp levels over the architecture's range")->type_name("P");
   app->add_option("--taus", o->taus, "sample engine: transit times averaged per level")->type_name("N");
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
+  add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_characterize(*o); }};
 }
 

@@ -2,10 +2,15 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <type_traits>
 
+#include <fmt/format.h>
+
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/constants.hpp"
 #include "foglab/core/quantity.hpp"
 
 namespace foglab::cli {
@@ -35,8 +40,12 @@ struct JsonWriter {
 
 void add_gyro_options(CLI::App& app, CommonOptions& o) {
   app.add_option("gyro", o.gyro_path, "gyro configuration (TOML)")->required()->type_name("GYRO.toml");
-  app.add_option("--seed", o.seed, "override [noise] seed")->type_name("N");
+  add_seed_option(app, o.seed, std::numeric_limits<std::int64_t>::max(), "override [noise] seed");
   add_output_options(app, o);
+}
+
+void add_seed_option(CLI::App& app, std::optional<std::int64_t>& seed, std::int64_t max, const std::string& help) {
+  app.add_option("--seed", seed, help)->type_name("N")->check(whole_number_in(0, max));
 }
 
 void add_output_options(CLI::App& app, CommonOptions& o) {
@@ -46,15 +55,20 @@ void add_output_options(CLI::App& app, CommonOptions& o) {
 
 GyroConfig load_gyro(const CommonOptions& o) {
   GyroConfig config = load_gyro_config(o.gyro_path);
-  if (o.seed) {
-    if (*o.seed < 0) throw InputError("--seed: must be >= 0");
-    config.noise.seed = *o.seed;
-  }
+  if (o.seed) config.noise.seed = *o.seed;
   return config;
 }
 
 double parse_rate_arg(const std::string& text, const std::string& option, const DerivedQuantities& derived) {
   return parse_rate(text, option).to_rad_per_s(derived.lsb_rate_rad_per_s);
+}
+
+void check_unambiguous_rate(double input_rad_per_s, const std::string& option, const std::string& text,
+                            const DerivedQuantities& d) {
+  if (!(std::abs(input_rad_per_s) * d.sagnac_scale_s < kPi)) {
+    throw InputError(fmt::format("{}: {} puts the input rate outside the gyro's unambiguous range +-{:.6g} deg/s",
+                                 option, text, d.max_rate_deg_per_s));
+  }
 }
 
 void print_json(const nlohmann::ordered_json& object) {

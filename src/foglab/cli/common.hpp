@@ -20,6 +20,10 @@ struct CommonOptions {
   std::optional<std::int64_t> seed;
 };
 
+// --seed N: a whole number in [0, max] (the engines' streams take a non-negative int64; `max` leaves room for a
+// per-axis offset), checked before conversion.
+void add_seed_option(CLI::App& app, std::optional<std::int64_t>& seed, std::int64_t max, const std::string& help);
+
 // Adds GYRO.toml (positional), --json, --quiet and --seed to `app`.
 void add_gyro_options(CLI::App& app, CommonOptions& options);
 void add_output_options(CLI::App& app, CommonOptions& options);
@@ -29,6 +33,11 @@ GyroConfig load_gyro(const CommonOptions& options);
 
 // A rate argument ("0.11", "3e-5deg/s", "0.01lsb", ...) in rad/s for this gyro.
 double parse_rate_arg(const std::string& text, const std::string& option, const DerivedQuantities& derived);
+
+// The closed loop is unambiguous only for |Omega_in| K_s < pi (PHYSICS.md: the Sagnac phase within one fringe):
+// InputError("<option>: <text> ...") when the input rate `input_rad_per_s` that `text` leads to lies outside.
+void check_unambiguous_rate(double input_rad_per_s, const std::string& option, const std::string& text,
+                            const DerivedQuantities& derived);
 
 // Prints exactly one JSON object on stdout. Throws InternalError if it holds a NaN or an infinity.
 void print_json(const nlohmann::ordered_json& object);

@@ -10,7 +10,9 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
+#include "foglab/cli/run_time_estimate.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
@@ -38,6 +40,7 @@ struct DeadbandCliOptions {
   std::string strategy = "linear";
   std::string engine = "phase";
   bool points = true;
+  bool allow_long = false;
 };
 
 double dph(double rad_per_s) { return rad_per_s_to_deg_per_h(rad_per_s); }
@@ -210,18 +213,17 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
     if (!(opt.sweep_rate_rad_per_s2 > 0.0)) throw InputError("--sweep-rate: must be positive ((deg/h)/s)");
   }
   opt.true_rate_rad_per_s = parse_rate_arg(o.true_rate, "--true-rate", d);
-  if (!(o.table_rate_deg_per_s > 0.0) || !std::isfinite(o.table_rate_deg_per_s) || o.table_rate_deg_per_s > 100.0) {
-    throw InputError("--table-rate: must lie in (0, 100] deg/s");
+  // The input during the sweep is true + earth + injected: at both ends inside the loop's unambiguous range.
+  const double offset = opt.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+  check_unambiguous_rate(offset, "--true-rate", o.true_rate, d);
+  if (!o.from.empty()) {
+    check_unambiguous_rate(offset + opt.from_rad_per_s, "--from", o.from, d);
+    check_unambiguous_rate(offset + opt.to_rad_per_s, "--to", o.to, d);
   }
-  if (!(o.span_deg >= 0.0) || o.span_deg > 360.0) throw InputError("--span: must lie in (0, 360] deg");
-  if (!std::isfinite(o.tilt_deg) || std::abs(o.tilt_deg) > 90.0) throw InputError("--tilt: must lie in [-90, 90] deg");
   opt.table_rate_deg_per_s = o.table_rate_deg_per_s;
   opt.span_deg = o.span_deg;
   opt.tilt_deg = o.tilt_deg;
-  if (!o.block.empty()) {
-    opt.block_s = parse_duration_s(o.block, "--block");
-    if (!(opt.block_s > 0.0)) throw InputError("--block: must be positive");
-  }
+  if (!o.block.empty()) opt.block_s = parse_duration_s(o.block, "--block");
   opt.trace_path = o.out;
   opt.sample_engine = o.engine == "sample";
   opt = with_defaults(config, opt);
@@ -229,6 +231,26 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
     if (opt.method != DeadbandMethod::kInjected) throw InputError("--strategy adaptive: needs --method injected");
     return run_adaptive_cli(config, opt, o.common.json, o.report);
   }
+  // The sweep's gyro time, as the procedure will run it: bounded here, naming the option that set it.
+  const char* sweep_option = opt.method == DeadbandMethod::kInjected ? "--sweep-rate" : "--table-rate";
+  const double sweep_s = opt.method == DeadbandMethod::kInjected
+                             ? std::abs(opt.to_rad_per_s - opt.from_rad_per_s) / opt.sweep_rate_rad_per_s2
+                             : opt.span_deg / opt.table_rate_deg_per_s;
+  if (!(sweep_s <= 1e7)) {
+    throw InputError(fmt::format("{}: the sweep would last {:.6g} s of gyro time; at most 1e7 s", sweep_option,
+                                 sweep_s));
+  }
+  if (!o.block.empty()) {
+    // A block holds whole output samples (at least one), and the record at least 16 blocks for the fit.
+    const double period = d.output_period_s;
+    if (!(opt.block_s >= period) || !(opt.block_s <= sweep_s / 16.0)) {
+      throw InputError(fmt::format("--block: must lie in [{:.6g}, {:.6g}] s (one output sample to 1/16 of the "
+                                   "{:.6g} s sweep)",
+                                   period, sweep_s / 16.0, sweep_s));
+    }
+  }
+  check_run_time("deadband", sweep_option, sweep_s / d.tau_s,
+                 opt.sample_engine ? EngineKind::kSample : EngineKind::kPhase, config, o.allow_long, o.common.quiet);
   const std::unique_ptr<Progress> progress = make_command_progress("deadband", 0.0, "gyro s", o.common, o.report);
   if (progress) opt.progress = [&progress](double done_s, double total_s) { progress->update(done_s, total_s); };
   const DeadbandResult r = run_deadband(config, opt);
@@ -297,15 +319,21 @@ Command register_deadband(CLI::App& root) {
   app->add_option("--to", o->to, "injected rate at the end of the sweep");
   app->add_option("--sweep-rate", o->sweep_rate, "sweep rate, (deg/h)/s");
   app->add_option("--true-rate", o->true_rate, "true applied rotation during the self-test (deg/h unless suffixed)");
-  app->add_option("--table-rate", o->table_rate_deg_per_s, "turntable rate, deg/s");
-  app->add_option("--span", o->span_deg, "turntable sweep through east, deg");
-  app->add_option("--tilt", o->tilt_deg, "tilt of the input axis, deg");
+  // A rate table turns at most ~100 deg/s while still resolving the earth rate's sine; the span is at most a turn;
+  // a tilt beyond +-90 deg turns the axis over. --span 0: from the expected band (with_defaults).
+  app->add_option("--table-rate", o->table_rate_deg_per_s, "turntable rate, deg/s")
+      ->check(number_in({.min = 0.0, .max = 100.0, .min_open = true, .unit = "deg/s"}));
+  app->add_option("--span", o->span_deg, "turntable sweep through east, deg (0: from the expected band)")
+      ->check(number_in({.min = 0.0, .max = 360.0, .unit = "deg"}));
+  app->add_option("--tilt", o->tilt_deg, "tilt of the input axis, deg")
+      ->check(number_in({.min = -90.0, .max = 90.0, .unit = "deg"}));
   app->add_option("--block", o->block, "analysis block length (s unless suffixed)");
-  app->add_option("--out", o->out, "write the output trace (.csv or .npy)");
+  app->add_option("--out", o->out, "write the output trace (.csv or .npy)")->check(trace_file_name());
   app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
   app->add_option("--strategy", o->strategy, "linear (a sweep) | adaptive (dwell levels bracketing each edge)")
       ->check(CLI::IsMember({"linear", "adaptive"}));
+  add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_deadband_cli(*o); }};
 }
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/constants.hpp"
@@ -37,8 +38,11 @@ void add_log_options(CLI::App& app, LogOptions& o, bool with_applied) {
   app.add_option("--units", o.units, "rate unit of the log: deg/h, deg/s, rad/s, lsb (default deg/h)")
       ->type_name("U");
   app.add_option("--gyro", o.gyro, "gyro configuration, for --units lsb")->type_name("GYRO.toml");
+  // A gyro log's sample rate: from one sample per 11.6 days (1e-6 Hz, a drift log) to 1e8 Hz (a 10 ns transit
+  // time, a 2 m coil, sampled every transit time). Outside, the sample times n / F overflow or underflow.
   app.add_option("--rate-hz", o.rate_hz, "nominal sample rate, for a missing or jittered time column")
-      ->type_name("F");
+      ->type_name("F")
+      ->check(number_in({.min = 1e-6, .max = 1e8, .unit = "Hz"}));
 }
 
 double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path) {
@@ -55,9 +59,6 @@ double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path)
 }
 
 OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_several_rates) {
-  if (o.rate_hz != 0.0 && !(o.rate_hz > 0.0 && std::isfinite(o.rate_hz))) {
-    throw InputError("--rate-hz: must be a positive number");
-  }
   OpenedLog log;
   log.to_deg_per_h = unit_to_deg_per_h(o.units, o.gyro);
   log.nominal_interval_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : 0.0;

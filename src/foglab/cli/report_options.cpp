@@ -1,11 +1,13 @@
 #include "foglab/cli/report_options.hpp"
 
+#include "foglab/cli/option_checks.hpp"
+
 namespace foglab::cli {
 
 void add_report_options(CLI::App& app, ReportOptions& o) {
   app.add_option("--report", o.path, "write a self-contained HTML report (charts and every reported number)")
       ->type_name("FILE.html")
-      ->check([](const std::string& v) { return v.empty() ? std::string("empty file name") : std::string(); });
+      ->check(non_empty_file_name());
   app.add_flag("--progress", o.progress, "progress on stderr even with --json or when stderr is not a terminal");
 }
 

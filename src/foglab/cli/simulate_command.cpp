@@ -8,7 +8,9 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
+#include "foglab/cli/run_time_estimate.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
@@ -30,6 +32,7 @@ struct SimulateOptions {
   std::string duration = "10";
   std::string engine = "phase";
   std::string out;
+  bool allow_long = false;
 };
 
 // Runs either engine (PhaseEngine, SampleEngine: the same interface) for `steps` transit times, writing the trace;
@@ -70,16 +73,17 @@ int run_simulate(const SimulateOptions& o) {
   const GyroConfig config = load_gyro(o.common);
   const DerivedQuantities d = derive(config);
   const double applied = parse_rate_arg(o.rate, "--rate", d);
+  // 1e7 s (116 days) bounds the step count far inside int64 whatever tau; check_run_time asks for consent long before.
   const double duration = parse_duration_s(o.duration, "--duration");
   if (!(duration > 0.0) || duration > 1e7) throw InputError("--duration: must lie in (0, 1e7] s");
   const double input = applied + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
-  if (std::abs(input) * d.sagnac_scale_s >= kPi) {
-    throw InputError(fmt::format("--rate: {} is outside the gyro's unambiguous range +-{:.6g} deg/s", o.rate,
-                                 d.max_rate_deg_per_s));
-  }
+  check_unambiguous_rate(input, "--rate", o.rate, d);
   const auto steps = static_cast<std::int64_t>(std::llround(duration / d.tau_s));
   if (steps < 1) throw InputError("--duration: shorter than one transit time");
   check_report_option(o.report);
+  check_run_time("simulate", "--duration", static_cast<double>(steps),
+                 o.engine == "sample" ? EngineKind::kSample : EngineKind::kPhase, config, o.allow_long,
+                 o.common.quiet);
 
   std::unique_ptr<TraceWriter> trace;
   if (!o.out.empty()) {
@@ -159,7 +163,8 @@ Command register_simulate(CLI::App& root) {
   app->add_option("--rate", o->rate, "applied rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->type_name("R");
   app->add_option("--duration", o->duration, "run length (s unless suffixed: ms, min, h)")->type_name("T");
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
-  app->add_option("--out", o->out, "write the output trace (.csv or .npy)")->type_name("FILE");
+  app->add_option("--out", o->out, "write the output trace (.csv or .npy)")->type_name("FILE")->check(trace_file_name());
+  add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_simulate(*o); }};
 }
 

@@ -16,6 +16,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/quantity.hpp"
@@ -116,8 +117,15 @@ nlohmann::ordered_json levels_json(const std::vector<LevelReading>& levels, bool
 int run_suppression_cli(const SuppressionCliOptions& o) {
   GyroConfig base = load_gyro(o.common);
   if (!o.jump_interval.empty()) {
-    base.suppression.jump_interval_s = parse_duration_s(o.jump_interval, "--jump-interval");
-    if (!(base.suppression.jump_interval_s > 0.0)) throw InputError("--jump-interval: must be positive");
+    // The jumps fall on transit-time boundaries, round(T_j / tau) >= 2 of them apart (the engine's rule); at most
+    // the config key's 1e4 s (phase jumps rarer than that suppress nothing over any run).
+    const double tau = derive(base).tau_s;
+    const double t = parse_duration_s(o.jump_interval, "--jump-interval");
+    if (!(std::round(t / tau) >= 2.0 && t <= 1e4)) {
+      throw InputError(fmt::format("--jump-interval: must lie in [{:.6g}, 1e4] s (at least two transit times)",
+                                   2.0 * tau));
+    }
+    base.suppression.jump_interval_s = t;
   }
   if (o.dither_amplitude_given) {
     if (!(o.dither_amplitude_rad > 0.0 && o.dither_amplitude_rad <= 3.0)) {
@@ -154,6 +162,11 @@ int run_suppression_cli(const SuppressionCliOptions& o) {
                 : std::vector<std::string>{"none", "random-walk-modulation"};
   }
   if (names.front() != "none") names.insert(names.begin(), "none");  // the reference every ratio needs
+  for (const std::string& name : names) {  // every name checked before the first run
+    GyroConfig c = base;
+    std::string why;
+    method_config(name, c, eval.engine, why);
+  }
 
   const SuppressionDesign design = suppression_design(base, eval.engine);
   nlohmann::ordered_json j;

@@ -95,11 +95,18 @@ class NpyTraceWriter final : public TraceWriter {
 
 }  // namespace
 
+std::string trace_extension_problem(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".csv" || ext == ".npy") return "";
+  return "unsupported extension '" + ext + "' (use .csv or .npy)";
+}
+
 std::unique_ptr<TraceWriter> make_trace_writer(const std::string& path, std::vector<TraceColumn> columns) {
+  const std::string problem = trace_extension_problem(path);
+  if (!problem.empty()) throw InputError("--out: " + path + ": " + problem);
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".csv") return std::make_unique<CsvTraceWriter>(path, std::move(columns));
-  if (ext == ".npy") return std::make_unique<NpyTraceWriter>(path, std::move(columns));
-  throw InputError("--out: " + path + ": unsupported extension '" + ext + "' (use .csv or .npy)");
+  return std::make_unique<NpyTraceWriter>(path, std::move(columns));
 }
 
 }  // namespace foglab

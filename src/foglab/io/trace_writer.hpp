@@ -28,4 +28,8 @@ class TraceWriter {
 // Throws InputError for an unsupported extension or an unwritable path.
 std::unique_ptr<TraceWriter> make_trace_writer(const std::string& path, std::vector<TraceColumn> columns);
 
+// "" when make_trace_writer takes `path`'s extension, else why not ("unsupported extension '.txt' (use .csv or
+// .npy)"), for checking a file name before a run.
+std::string trace_extension_problem(const std::string& path);
+
 }  // namespace foglab

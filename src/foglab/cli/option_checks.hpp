@@ -1,0 +1,33 @@
+// Parse-time checks of command-line options, as CLI11 validators: they run on the option's text before it is
+// converted, so a bad value ends the program with one line naming the option ("--z: must lie in (0, 10]") and exit
+// status 2 before a config is loaded or a run starts. The ranges themselves come from each option's meaning and are
+// stated where the option is added.
+//  - whole_number_in: decimal digits only, checked before conversion (CLI11 itself reads "-1" into a size_t as
+//    2^64 - 1, "010" as octal 8, and clamps 2^63 to 2^63 - 1 silently).
+//  - number_in: a finite decimal number in a range whose ends may be open (nan, inf and 1e999 are refused).
+//  - non_empty_file_name: an empty --out or --report is an error, not "no file".
+//  - trace_file_name: a non-empty name with an extension the trace writers take (.csv, .npy).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace foglab::cli {
+
+CLI::Validator whole_number_in(std::int64_t min, std::int64_t max);
+
+struct NumberRange {
+  double min = 0.0;
+  double max = 0.0;
+  bool min_open = false;
+  bool max_open = false;
+  const char* unit = "";  // appended to the message: "must lie in (0, 10] s"
+};
+CLI::Validator number_in(NumberRange range);
+
+CLI::Validator non_empty_file_name();
+CLI::Validator trace_file_name();
+
+}  // namespace foglab::cli
