@@ -71,14 +71,17 @@ bool wait_until_growing(const fs::path& temp) {
   return false;
 }
 
-// Kills `pid` by `sig` once its temporary grows; returns the wait status.
-int kill_midway(pid_t pid, const fs::path& target, int sig) {
-  const bool growing = wait_until_growing(temp_of(target, pid));
+// Starts simulate on `target`, kills it by `sig` once its temporary grows; true when it ended by that signal.
+// `temp` is set to the run's temporary file.
+bool ended_by_signal(const fs::path& target, int sig, fs::path* temp) {
+  const pid_t pid = start_simulate(target);
+  *temp = temp_of(target, pid);
+  const bool growing = wait_until_growing(*temp);
   ::kill(pid, sig);
   int status = 0;
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(growing) << "the temporary file never grew";
-  return status;
+  return WIFSIGNALED(status) && WTERMSIG(status) == sig;
 }
 
 void write_file(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
@@ -88,43 +91,37 @@ TEST(AtomicOutput, SigkillLeavesTheOldTargetByteIdenticalAndTheNextWriteSweepsTh
   const fs::path target = dir / "trace.csv";
   const std::string old = "time_s,rate_deg_per_h\n0,1.5\n";
   write_file(target, old);
-  const pid_t pid = start_simulate(target);
-  const int status = kill_midway(pid, target, SIGKILL);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  fs::path temp;
+  ASSERT_TRUE(ended_by_signal(target, SIGKILL, &temp));
   EXPECT_EQ(test::slurp_file(target), old);
-  ASSERT_TRUE(fs::exists(temp_of(target, pid)));  // SIGKILL cannot be caught
-  EXPECT_GT(fs::file_size(temp_of(target, pid)), 0u);
+  ASSERT_TRUE(fs::exists(temp));  // SIGKILL cannot be caught
+  EXPECT_GT(fs::file_size(temp), 0u);
 
   // The next write of the same target removes the dead run's temporary and replaces the target.
   const test::CliRun r =
       test::run_cli("simulate " + gyro() + " --duration 0.1 --quiet --out " + target.string(), dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_FALSE(fs::exists(temp_of(target, pid)));
+  EXPECT_FALSE(fs::exists(temp));
   EXPECT_NE(test::slurp_file(target), old);
 }
 
+// The handler removes the temporary and re-raises: the process still ends by the signal.
 TEST(AtomicOutput, SigtermLeavesNoTemporaryAndNoTarget) {
   const test::TempDir dir("foglab_atomic_term");
-  const fs::path target = dir / "trace.csv";
-  const pid_t pid = start_simulate(target);
-  const int status = kill_midway(pid, target, SIGTERM);
-  // The handler removes the temporary and re-raises: the process still ends by SIGTERM.
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
-  EXPECT_FALSE(fs::exists(temp_of(target, pid)));
-  EXPECT_FALSE(fs::exists(target));
-  EXPECT_TRUE(fs::is_empty(dir.path()));
+  fs::path temp;
+  ASSERT_TRUE(ended_by_signal(dir / "trace.csv", SIGTERM, &temp));
+  EXPECT_FALSE(fs::exists(temp));
+  EXPECT_TRUE(fs::is_empty(dir.path()));  // no target either
 }
 
 TEST(AtomicOutput, SigintLeavesNoTemporaryAndTheOldTarget) {
   const test::TempDir dir("foglab_atomic_int");
-  const fs::path target = dir / "trace.npy";
   const std::string old = "not really numpy";
-  write_file(target, old);
-  const pid_t pid = start_simulate(target);
-  const int status = kill_midway(pid, target, SIGINT);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
-  EXPECT_FALSE(fs::exists(temp_of(target, pid)));
-  EXPECT_EQ(test::slurp_file(target), old);
+  write_file(dir / "trace.npy", old);
+  fs::path temp;
+  ASSERT_TRUE(ended_by_signal(dir / "trace.npy", SIGINT, &temp));
+  EXPECT_FALSE(fs::exists(temp));
+  EXPECT_EQ(test::slurp_file(dir / "trace.npy"), old);
 }
 
 }  // namespace

@@ -34,6 +34,11 @@ class HostileOptions : public ::testing::Test {
     EXPECT_LT(took, kFastS) << args;
   }
 
+  // Each {arguments, option} pair refused as expect_refused says.
+  void expect_all_refused(std::initializer_list<std::pair<std::string, std::string>> cases) {
+    for (const auto& [args, option] : cases) expect_refused(args, option);
+  }
+
   // A swept log of `rows` rows: time_s, rate_deg_per_h, applied_deg_per_h.
   std::string sweep_log(int rows) {
     const std::string path = (dir_ / "sweep.csv").string();
@@ -89,20 +94,23 @@ TEST_F(HostileOptions, AllanConfidenceStopsShortOfOne) {
 }
 
 TEST_F(HostileOptions, BoardAxesAreZeroOneTwoAndDiffer) {
-  expect_refused("board " + board() + " --target -1 --injector 0", "--target");
-  expect_refused("board " + board() + " --target 3 --injector 0", "--target");
-  expect_refused("board " + board() + " --target 0 --injector 7", "--injector");
-  expect_refused("board " + board() + " --target 1 --injector 1", "--target");
-  // Checked before the open-loop part of --procedure both runs.
-  expect_refused("board " + board() + " --from 1e308 --to 0", "--from");
+  expect_all_refused({
+      {"board " + board() + " --target -1 --injector 0", "--target"},
+      {"board " + board() + " --target 3 --injector 0", "--target"},
+      {"board " + board() + " --target 0 --injector 7", "--injector"},
+      {"board " + board() + " --target 1 --injector 1", "--target"},
+      {"board " + board() + " --from 1e308 --to 0", "--from"},  // before the open-loop part of "both" runs
+  });
 }
 
 TEST_F(HostileOptions, EmptyOutIsAnErrorLikeEmptyReport) {
-  expect_refused("simulate " + gyro() + " --duration 1 --out ''", "--out");
-  expect_refused("deadband " + gyro() + " --out ''", "--out");
-  expect_refused("inject " + gyro() + " --rate 1 --taus 10 --out ''", "--out");
-  expect_refused("simulate " + gyro() + " --duration 1 --report ''", "--report");
-  expect_refused("simulate " + gyro() + " --duration 1 --out trace.txt", "--out");
+  expect_all_refused({
+      {"simulate " + gyro() + " --duration 1 --out ''", "--out"},
+      {"deadband " + gyro() + " --out ''", "--out"},
+      {"inject " + gyro() + " --rate 1 --taus 10 --out ''", "--out"},
+      {"simulate " + gyro() + " --duration 1 --report ''", "--report"},
+      {"simulate " + gyro() + " --duration 1 --out trace.txt", "--out"},
+  });
 }
 
 TEST_F(HostileOptions, SeedBeyondInt64IsRefusedNotClamped) {
@@ -140,13 +148,15 @@ TEST_F(HostileOptions, DeadbandBlockIsOneOutputSampleToASixteenthOfTheSweep) {
 }
 
 TEST_F(HostileOptions, DeadbandRatesAreBoundedBeforeTheSweep) {
-  expect_refused("deadband " + gyro() + " --from 1e308 --to 0", "--from");
-  expect_refused("deadband " + gyro() + " --from 0 --to 1e300", "--to");
-  expect_refused("deadband " + gyro() + " --from nan --to 0", "--from");
-  expect_refused("deadband " + gyro() + " --true-rate 1e300", "--true-rate");
-  expect_refused("deadband " + gyro() + " --sweep-rate 1e-300", "--sweep-rate");
-  expect_refused("deadband " + gyro() + " --method turntable --table-rate 1e-300", "--table-rate");
-  expect_refused("deadband " + gyro() + " --method turntable --tilt 1e308", "--tilt");
+  expect_all_refused({
+      {"deadband " + gyro() + " --from 1e308 --to 0", "--from"},
+      {"deadband " + gyro() + " --from 0 --to 1e300", "--to"},
+      {"deadband " + gyro() + " --from nan --to 0", "--from"},
+      {"deadband " + gyro() + " --true-rate 1e300", "--true-rate"},
+      {"deadband " + gyro() + " --sweep-rate 1e-300", "--sweep-rate"},
+      {"deadband " + gyro() + " --method turntable --table-rate 1e-300", "--table-rate"},
+      {"deadband " + gyro() + " --method turntable --tilt 1e308", "--tilt"},
+  });
 }
 
 TEST_F(HostileOptions, SuppressionChecksEveryOptionBeforeTheFirstMethodRuns) {
