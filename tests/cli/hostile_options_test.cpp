@@ -168,6 +168,14 @@ TEST_F(HostileOptions, SuppressionChecksEveryOptionBeforeTheFirstMethodRuns) {
   EXPECT_EQ(r.err.find("jump_interval_s"), std::string::npos) << r.err;
 }
 
+TEST_F(HostileOptions, CountsAreDecimalNotOctalOrHex) {
+  expect_all_refused({
+      {"characterize " + gyro() + " --points 0x10", "--points"},
+      {"characterize " + gyro() + " --taus 99999999999999999999", "--taus"},
+      {"board " + board() + " --procedure open-loop --levels 0x10", "--levels"},
+  });
+}
+
 TEST_F(HostileOptions, LongRunsNeedConsent) {
   // 1e7 s of the paper's gyro is 9.3e11 transit times: hours on any machine.
   expect_refused("simulate " + gyro() + " --duration 1e7", "--duration");
@@ -175,6 +183,8 @@ TEST_F(HostileOptions, LongRunsNeedConsent) {
   EXPECT_NE(r.err.find("--allow-long"), std::string::npos) << r.err;
   expect_refused("simulate " + gyro() + " --duration 1e8 --allow-long", "--duration");  // the hard cap stays
   expect_refused("characterize " + gyro() + " --points 1000000 --taus 100000000", "--taus");
+  // Five methods, nine levels of 2 x 1e5 s each: 9e6 s of gyro time.
+  expect_refused("suppression " + gyro() + " --settle 1e5 --dwell 1e5", "--settle");
   // 0.29 deg/h of default sweep at 1e-7 (deg/h)/s: 2.9e6 s of gyro time, under the 1e7 s cap but hours to run.
   expect_refused("deadband " + gyro() + " --sweep-rate 1e-7", "--sweep-rate");
 }

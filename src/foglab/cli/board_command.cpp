@@ -262,7 +262,10 @@ Command register_board(CLI::App& root) {
       ->type_name("J")
       ->check(whole_number_in(0, kBoardAxes - 1));
   app->add_flag("--all-pairs", o->all_pairs, "paper's procedure on all six (target, injector) pairs");
-  app->add_option("--levels", o->levels, "open loop: DAC levels per axis")->type_name("L");
+  // Decimal syntax here; the range [3, 10000] is characterize_board()'s own.
+  app->add_option("--levels", o->levels, "open loop: DAC levels per axis")
+      ->type_name("L")
+      ->check(whole_number<int>());
   app->add_option("--level-time", o->level_time_s, "open loop: gyro time per level, s (0: from the noise)")
       ->type_name("T");
   app->add_option("--from", o->from, "injected rate at the start of each sweep (deg/h unless suffixed)");

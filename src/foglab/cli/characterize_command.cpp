@@ -9,6 +9,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
 #include "foglab/cli/run_time_estimate.hpp"
 #include "foglab/config/derived.hpp"
@@ -83,8 +84,13 @@ Command register_characterize(CLI::App& root) {
   CLI::App* app = root.add_subcommand("characterize", "open-loop e(R) and the dead band it predicts");
   add_gyro_options(*app, o->common);
   add_report_options(*app, o->report);
-  app->add_option("--points", o->points, "ramp levels over the architecture's range")->type_name("P");
-  app->add_option("--taus", o->taus, "sample engine: transit times averaged per level")->type_name("N");
+  // Decimal syntax here (no octal 010, no clamp); the ranges are characterize()'s own ([2, 1e6], [1, 1e8]).
+  app->add_option("--points", o->points, "ramp levels over the architecture's range")
+      ->type_name("P")
+      ->check(whole_number<int>());
+  app->add_option("--taus", o->taus, "sample engine: transit times averaged per level")
+      ->type_name("N")
+      ->check(whole_number<std::int64_t>());
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
   add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_characterize(*o); }};

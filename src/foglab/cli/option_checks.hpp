@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,11 @@
 namespace foglab::cli {
 
 CLI::Validator whole_number_in(std::int64_t min, std::int64_t max);
+// Decimal syntax only, any value of T: for a count whose range the library function it goes to checks.
+template <class T>
+CLI::Validator whole_number() {
+  return whole_number_in(std::numeric_limits<T>::min(), std::numeric_limits<T>::max());
+}
 
 struct NumberRange {
   double min = 0.0;

@@ -16,6 +16,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/run_time_estimate.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
@@ -38,6 +39,7 @@ struct SuppressionCliOptions {
   std::string settle;
   std::string dwell;
   std::string noise_duration = "100";
+  bool allow_long = false;
 };
 
 double dph(double rad_per_s) { return rad_per_s_to_deg_per_h(rad_per_s); }
@@ -162,13 +164,21 @@ int run_suppression_cli(const SuppressionCliOptions& o) {
                 : std::vector<std::string>{"none", "random-walk-modulation"};
   }
   if (names.front() != "none") names.insert(names.begin(), "none");  // the reference every ratio needs
+  int measured = 0;
   for (const std::string& name : names) {  // every name checked before the first run
     GyroConfig c = base;
     std::string why;
-    method_config(name, c, eval.engine, why);
+    measured += method_config(name, c, eval.engine, why);
   }
 
   const SuppressionDesign design = suppression_design(base, eval.engine);
+  // Per measured method: the centre and every level settle and dwell (5 T each by default), then the noise record.
+  const double levels = 1.0 + static_cast<double>(eval.inner_fractions.size() + eval.outer_fractions.size());
+  const double per_level_s = (eval.settle_s > 0.0 ? eval.settle_s : 5.0 * design.time_constant_s) +
+                             (eval.dwell_s > 0.0 ? eval.dwell_s : 5.0 * design.time_constant_s);
+  const double gyro_s = measured * (levels * per_level_s + eval.noise_duration_s);
+  check_run_time("suppression", "--settle, --dwell, --noise-duration", gyro_s / derive(base).tau_s, eval.engine,
+                 base, o.allow_long, o.common.quiet);
   nlohmann::ordered_json j;
   j["gyro"] = base.name;
   j["engine"] = o.engine;
@@ -264,6 +274,7 @@ Command register_suppression(CLI::App& root) {
   app->add_option("--dwell", o->dwell, "averaging time per level (default 5 tau/k)");
   app->add_option("--noise-duration", o->noise_duration,
                   "output record at the largest in-band level for ADEV(1 s) (default 100 s)");
+  add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_suppression_cli(*o); }};
 }
 
