@@ -56,7 +56,9 @@ class HostileOptions : public ::testing::Test {
 
 TEST_F(HostileOptions, AnalyzeZIsAFlatnessCriterionInZeroToTen) {
   const std::string log = sweep_log(100);
-  for (const char* z : {"1e308", "0", "-1", "nan", "inf", "10.5"}) expect_refused("analyze " + log + " --z " + z, "--z");
+  for (const char* z : {"1e308", "0", "-1", "nan", "inf", "10.5"}) {
+    expect_refused("analyze " + log + " --z " + z, "--z");
+  }
   EXPECT_EQ(run("analyze " + log + " --z 10 --json").status, 0);
 }
 

@@ -163,7 +163,9 @@ Command register_simulate(CLI::App& root) {
   app->add_option("--rate", o->rate, "applied rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->type_name("R");
   app->add_option("--duration", o->duration, "run length (s unless suffixed: ms, min, h)")->type_name("T");
   app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
-  app->add_option("--out", o->out, "write the output trace (.csv or .npy)")->type_name("FILE")->check(trace_file_name());
+  app->add_option("--out", o->out, "write the output trace (.csv or .npy)")
+      ->type_name("FILE")
+      ->check(trace_file_name());
   add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_simulate(*o); }};
 }
