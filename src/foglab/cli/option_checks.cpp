@@ -44,18 +44,18 @@ CLI::Validator number_in(NumberRange r) {
                         (r.max_open ? v < r.max : v <= r.max);
         return ok ? std::string() : range + " (got '" + text + "')";
       },
-      "NUMBER");
+      range.substr(std::string("must lie ").size()));  // the help shows "Z:in (0, 10]"
 }
 
+// No description: the option's type name already says FILE.
 CLI::Validator non_empty_file_name() {
   return CLI::Validator([](std::string& v) { return v.empty() ? std::string("empty file name") : std::string(); },
-                        "FILE");
+                        "");
 }
 
 CLI::Validator trace_file_name() {
   return CLI::Validator(
-      [](std::string& v) { return v.empty() ? std::string("empty file name") : trace_extension_problem(v); },
-      "FILE");
+      [](std::string& v) { return v.empty() ? std::string("empty file name") : trace_extension_problem(v); }, "");
 }
 
 }  // namespace foglab::cli
