@@ -95,7 +95,8 @@ TEST_F(HostileEngineInput, InjectedSweepBeyondTheRangeIsRefusedBeforeRunning) {
     const CliRun r = timed("deadband " + g + " --method injected " + range, &s);
     EXPECT_EQ(r.status, 2) << range << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find("--from/--to"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--from"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unambiguous range"), std::string::npos) << r.err;
     EXPECT_LT(s, 5.0) << range;
   }
 }
