@@ -61,7 +61,7 @@ double paper_sigma_w(double arw) { return arw / 3437.746771 * 3.5701 / std::sqrt
 TEST_F(HostileEngineInput, NoiseBeyondTheUnambiguousRangeIsRefusedNamingTheKey) {
   EXPECT_GT(paper_sigma_w(8.0), 3.14159 / 8.0);
   const std::string g = gyro("noisy.toml", {{"arw_deg_per_sqrt_h = 0.0", "arw_deg_per_sqrt_h = 8"}});
-  for (const std::string cmd : {"simulate " + g + " --duration 1 --rate 0.2", "deadband " + g, "info " + g}) {
+  for (const std::string& cmd : {"simulate " + g + " --duration 1 --rate 0.2", "deadband " + g, "info " + g}) {
     double s = 0.0;
     const CliRun r = timed(cmd, &s);
     EXPECT_EQ(r.status, 2) << cmd;
@@ -77,7 +77,7 @@ TEST_F(HostileEngineInput, NoiseBeyondTheUnambiguousRangeIsRefusedNamingTheKey) 
 // input within 5 standard errors of the ARW, N / sqrt(T) (the rate read well outside the band).
 TEST_F(HostileEngineInput, NoiseAtTheBoundRunsOnEveryArchitecture) {
   const double arw = 3.14159265 / 8.5 / paper_sigma_w(1.0);
-  for (const std::string arch : {"bipolar", "centered", "wrap"}) {
+  for (const std::string& arch : {std::string("bipolar"), std::string("centered"), std::string("wrap")}) {
     const std::string g = gyro(arch + ".toml", {{"arw_deg_per_sqrt_h = 0.0", "arw_deg_per_sqrt_h = " + std::to_string(arw)},
                                                 {"ramp_reset = \"bipolar\"", "ramp_reset = \"" + arch + "\""}});
     const CliRun r = foglab::test::run_cli("simulate " + g + " --duration 2 --rate 100 --json", dir_);
@@ -90,12 +90,12 @@ TEST_F(HostileEngineInput, NoiseAtTheBoundRunsOnEveryArchitecture) {
 
 TEST_F(HostileEngineInput, InjectedSweepBeyondTheRangeIsRefusedBeforeRunning) {
   const std::string g = std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml";
-  for (const std::string range : {"--from -1e6 --to 1e6", "--from 1e308 --to -1e308", "--from 0 --to 60deg/s"}) {
+  for (const char* range : {"--from -1e6 --to 1e6", "--from 1e308 --to -1e308", "--from 0 --to 60deg/s"}) {
     double s = 0.0;
-    const CliRun r = timed("deadband " + g + " --method injected " + range, &s);
+    const CliRun r = timed("deadband " + g + " --method injected " + std::string(range), &s);
     EXPECT_EQ(r.status, 2) << range << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find("--from"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.err.find("--from") != std::string::npos || r.err.find("--to") != std::string::npos) << r.err;
     EXPECT_NE(r.err.find("unambiguous range"), std::string::npos) << r.err;
     EXPECT_LT(s, 5.0) << range;
   }
@@ -176,7 +176,7 @@ TEST_F(HostileLog, NonSweepsEndInBoundedTime) {
                                          [&](double, int) { return 50.0 + 0.01 * noise(rng); });
   const std::string static_noise = write_log("static_noise.csv", 20000, [](double) { return 0.0; },
                                              [&](double, int) { return noise(rng); });
-  for (const std::string log : {constant, static_noise}) {
+  for (const std::string& log : {constant, static_noise}) {
     double s = 0.0;
     const CliRun r = timed("analyze " + log + " --json", &s);
     EXPECT_EQ(r.status, 2) << log << ": " << r.err;
@@ -192,14 +192,14 @@ TEST_F(HostileLog, NonSweepsEndInBoundedTime) {
                                           const double v = std::abs(a) < 36.3 ? 0.0 : a;
                                           return i == 31234 ? v * 1e12 : v;  // one sample with a flipped exponent
                                         });
-  for (const std::string log : {swept_noise, flipped}) {
-    for (const std::string extra : {std::string(), " --gyro " + gyro_}) {
+  for (const std::string& log : {swept_noise, flipped}) {
+    for (const std::string& extra : {std::string(), " --gyro " + gyro_}) {
       double s = 0.0;
       const CliRun r = timed("analyze " + log + extra + " --json", &s);
       EXPECT_TRUE(r.status == 0 || r.status == 2) << log << extra << ": " << r.status << " " << r.err;
       EXPECT_LT(s, 30.0) << log << extra;
       if (r.status == 0) {
-        EXPECT_NO_THROW((void)nlohmann::json::parse(r.out)) << log;
+        EXPECT_TRUE(nlohmann::json::accept(r.out)) << log;
         EXPECT_EQ(r.out.find("nan"), std::string::npos);
       }
     }

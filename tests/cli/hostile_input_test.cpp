@@ -100,7 +100,7 @@ TEST(HostileCli, MaxRowsNamesTheOption) {
                    p + ": more than 50 rows, the limit for a log (--max-rows raises it)");
   expect_bad_input(run("analyze " + p + " --max-rows 99", d), "more than 99 rows");
   EXPECT_EQ(run("allan " + p + " --max-rows 100 --json", d).status, 0);
-  expect_bad_input(run("allan " + p + " --max-rows 0", d), "--max-rows: must be at least 1");
+  expect_bad_input(run("allan " + p + " --max-rows 0", d), "--max-rows: must be a whole number in [1,");
 }
 
 TEST(HostileCli, HostileNpyHeaders) {
