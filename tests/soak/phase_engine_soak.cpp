@@ -13,9 +13,11 @@
 // 2. Linear crosstalk k = 1.6e-7 (band +-0.0583 deg/h), 1000 half-widths out: the closed form of PHYSICS.md
 //    section 5, m = -2 pi k / ln(1 - 2 pi k / phi) (the continuous limit, exact in k), at the phi the loop sees on
 //    average: the rounded drive less k LSB / 2 (the crosstalk acts on the DAC code c = floor(R / LSB), so
-//    e = k R - k LSB / 2 on average over the fractions of the LSB the ramp sweeps). The discrete map differs from
-//    the continuous limit by O(k) of the crosstalk's own share and by the sum-versus-integral of k R_n over a cycle
-//    (Euler-Maclaurin: k times half a step, k phi / 2): criterion |m_sim / m - 1| <= k, the drift reported.
+//    e = k R - k LSB / 2 on average over the fractions of the LSB the ramp sweeps). Criteria: the reset count within
+//    one of the closed form's, |m_sim / m - 1| <= k (the discrete map's own correction is O(k) of the crosstalk's
+//    share), and the drift below one LSB-angle per hour. Measured (make soak): relative -3.5e-11, drift
+//    0.62 LSB-angle/h, i.e. 3.6e-13 rad per transit time, 2 % of the DAC floor's k LSB / 2: what remains is not yet
+//    explained (the visited fractions of an LSB are not exactly uniform; the discrete map's O(k^2) terms).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
