@@ -8,8 +8,9 @@
 // (the count of steps and resets is exact) and the angle must not drift.
 //
 // 1. No crosstalk, 58.3 deg/h: the loop's mean error is 0, so it feeds back exactly the drive, round(phi_s 2^48 /
-//    2 pi) register units per transit time; the DAC's 0/1-LSB dithering and the integrator's floor leave only a
-//    bounded offset (|s| and one LSB), no drift. Criterion: below one LSB-angle per hour.
+//    2 pi) register units per transit time, less a bounded offset (|s| and one LSB: the DAC's 0/1-LSB dithering);
+//    only the integrator's floor drifts, mean d = E[frac(d K_q / 2^32)] / K < 1/K register units per transit time,
+//    below 0.15 LSB-angle per hour here. Criterion: below one LSB-angle per hour (measured: -0.056).
 // 2. Linear crosstalk k = 1.6e-7 (band +-0.0583 deg/h), 1000 half-widths out: the closed form of PHYSICS.md
 //    section 5, m = -2 pi k / ln(1 - 2 pi k / phi) (the continuous limit, exact in k), at the phi the loop sees on
 //    average: the rounded drive less k LSB / 2 (the crosstalk acts on the DAC code c = floor(R / LSB), so
