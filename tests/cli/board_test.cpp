@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/run_cli.hpp"
+#include "../support/temp_dir.hpp"
 
 namespace {
 
@@ -18,8 +19,7 @@ using foglab::test::CliRun;
 class BoardCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("foglab_board_cli_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(dir_);
+    dir_ = foglab::test::make_temp_dir("foglab_board_cli_");
   }
   void TearDown() override { fs::remove_all(dir_); }
   CliRun run(const std::string& args) { return foglab::test::run_cli(args, dir_); }

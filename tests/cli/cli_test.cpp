@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "run_cli.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -23,8 +24,7 @@ std::string slurp(const fs::path& p) { return test::slurp_file(p); }
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("foglab_cli_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(dir_);
+    dir_ = test::make_temp_dir("foglab_cli_");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

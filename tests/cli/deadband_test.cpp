@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "run_cli.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -22,8 +23,7 @@ std::string slurp(const fs::path& p) { return test::slurp_file(p); }
 class DeadbandCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("foglab_deadband_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = test::make_temp_dir("foglab_deadband_");
     // The paper's gyro with k = 1e-4: tau/k = 0.11 s, a band of +-36.3 deg/h.
     std::string text = slurp(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
     text.replace(text.find("\nk = 1.6e-7"), 11, "\nk = 1e-4");

@@ -9,19 +9,21 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include "temp_dir.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string run(const std::string& args, int* status) {
-  const fs::path out = fs::temp_directory_path() / ("foglab_inject_" + std::to_string(::getpid()));
+  const foglab::test::TempDir dir("foglab_inject_");
+  const fs::path out = dir.path() / "stdout";
   const std::string cmd = std::string(FOGLAB_CLI) + " " + args + " >" + out.string() + " 2>/dev/null </dev/null";
   const int raw = std::system(cmd.c_str());
   *status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   std::ifstream in(out);
   std::ostringstream s;
   s << in.rdbuf();
-  fs::remove(out);
   return s.str();
 }
 

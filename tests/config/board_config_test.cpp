@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "foglab/core/error.hpp"
+#include "temp_dir.hpp"
 
 namespace foglab {
 namespace {
@@ -22,8 +23,7 @@ std::string axis_toml(const std::string& model_line, int bits = 15, const std::s
 class BoardFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("foglab_board_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(dir_);
+    dir_ = foglab::test::make_temp_dir("foglab_board_");
     write("x.toml", axis_toml("model = \"linear\"\nk = 1.6e-7"));
     write("y.toml", axis_toml("model = \"none\""));
     write("z.toml", axis_toml("model = \"none\""));

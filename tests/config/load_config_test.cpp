@@ -10,6 +10,7 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "temp_dir.hpp"
 
 namespace foglab {
 namespace {
@@ -172,8 +173,7 @@ TEST(LoadConfig, SuppressionSectionLoadsAndRejectsBadValues) {
 class TableFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("foglab_cfg_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    std::filesystem::create_directories(dir_);
+    dir_ = foglab::test::make_temp_dir("foglab_cfg_");
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) {

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "foglab/core/error.hpp"
+#include "temp_dir.hpp"
 
 namespace foglab {
 namespace {
@@ -23,8 +24,8 @@ TEST(AtomicFile, RefusesDevicesAndFolders) {
 }
 
 TEST(AtomicFile, WritesThroughASymlink) {
-  const fs::path dir = fs::temp_directory_path() / ("foglab_atomic_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::TempDir temp("foglab_atomic_");
+  const fs::path& dir = temp.path();
   const fs::path real = dir / "real.txt";
   const fs::path link = dir / "link.txt";
   fs::create_symlink(real, link);  // dangling until written
@@ -36,7 +37,6 @@ TEST(AtomicFile, WritesThroughASymlink) {
   std::string text;
   in >> text;
   EXPECT_EQ(text, "abc");
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "foglab/core/error.hpp"
+#include "temp_dir.hpp"
 
 namespace foglab {
 namespace {
@@ -18,8 +19,7 @@ namespace fs = std::filesystem;
 class TraceFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("foglab_trace_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(dir_);
+    dir_ = foglab::test::make_temp_dir("foglab_trace_");
   }
   void TearDown() override { fs::remove_all(dir_); }
   static std::string slurp(const fs::path& p) {
