@@ -45,7 +45,7 @@ foglab_add_layer(report SOURCES report/envelope_decimator.cpp report/report_page
 target_compile_definitions(foglab_report PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
                  cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp cli/board_command.cpp
-                 cli/suppression_command.cpp cli/progress.cpp cli/report_options.cpp
+                 cli/suppression_command.cpp cli/progress.cpp cli/report_options.cpp cli/parse_entry.cpp
                  DEPS foglab::loop foglab::io foglab::analysis foglab::procedures foglab::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(foglab cli/main.cpp)

@@ -1,13 +1,10 @@
 // foglab: the command-line front end. Exit status (SPEC.md): 0 success, 2 bad usage or bad input (one line on
 // stderr naming the file, line, key or argument), 1 internal error. With --json stdout holds only the JSON object.
+// Parsing is parse_entry.hpp's (shared with the fuzz target); here the chosen command runs and errors map to status.
 #include <exception>
 #include <iostream>
-#include <string>
-#include <vector>
 
-#include <CLI/CLI.hpp>
-
-#include "foglab/cli/command.hpp"
+#include "foglab/cli/parse_entry.hpp"
 #include "foglab/core/error.hpp"
 
 #ifndef FOGLAB_VERSION
@@ -15,48 +12,11 @@
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"foglab: a laboratory for digital closed-loop fiber-optic gyroscopes"};
-  app.set_version_flag("--version", FOGLAB_VERSION);
-  app.require_subcommand(1);
-  std::vector<foglab::cli::Command> commands{
-      foglab::cli::register_info(app),
-      foglab::cli::register_simulate(app),
-      foglab::cli::register_inject(app),
-      foglab::cli::register_characterize(app),
-      foglab::cli::register_deadband(app),
-      foglab::cli::register_allan(app),
-      foglab::cli::register_analyze(app),
-      foglab::cli::register_board(app),
-      foglab::cli::register_suppression(app),
-  };
-  if (argc > 1 && argv[1][0] != '-') {
-    const std::string name = argv[1];
-    bool known = false;
-    std::string names;
-    for (const auto& c : commands) {
-      known = known || c.app->get_name() == name;
-      names += (names.empty() ? "" : ", ") + c.app->get_name();
-    }
-    if (!known) {
-      std::cerr << "foglab: error: unknown command '" << name << "' (commands: " << names << ")\n";
-      return 2;
-    }
-  }
+  const foglab::cli::ParsedCommandLine cl =
+      foglab::cli::parse_command_line(argc, argv, FOGLAB_VERSION, std::cout, std::cerr);
+  if (cl.exit_status) return *cl.exit_status;
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "foglab: error: " << e.what() << '\n';
-    return 2;
-  }
-  try {
-    for (const auto& c : commands) {
-      if (c.app->parsed()) return c.run();
-    }
-    return 2;
+    return cl.chosen->run();
   } catch (const foglab::InputError& e) {
     std::cerr << "foglab: error: " << e.what() << '\n';
     return 2;
