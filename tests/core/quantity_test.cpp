@@ -39,6 +39,9 @@ TEST(Quantity, BadTextIsRejectedNamingTheOption) {
   }
   EXPECT_THROW(parse_duration_s("10 days", "--duration"), InputError);
   EXPECT_THROW(parse_duration_s("nan", "--duration"), InputError);
+  // Found by fuzz/quantity_fuzz.cpp: finite numbers whose unit overflows them returned an infinity.
+  EXPECT_THROW(parse_duration_s("1e308h", "--duration"), InputError);
+  EXPECT_THROW(parse_duration_s("-1e307min", "--duration"), InputError);
   EXPECT_THROW(parse_rate_unit("furlong/fortnight", "--units"), InputError);
   EXPECT_EQ(parse_rate_unit("deg/s", "--units"), RateUnit::kDegPerSecond);
 }

@@ -78,7 +78,10 @@ double parse_duration_s(std::string_view text, const std::string& what) {
   else if (suffix == "min") scale = 60.0;
   else if (suffix == "h") scale = 3600.0;
   else throw InputError(what + ": unknown duration unit '" + std::string(suffix) + "' (s, ms, min, h)");
-  return value * scale;
+  // A finite number times 60 or 3600 can overflow ("1e308h"): the result must be finite too.
+  const double seconds = value * scale;
+  if (!std::isfinite(seconds)) throw InputError(what + ": '" + std::string(text) + "' is too long to be a duration");
+  return seconds;
 }
 
 }  // namespace foglab
