@@ -2,6 +2,7 @@
 // read it. The reader is chosen by the file's extension, so this file is built once per format with
 // FOGLAB_FUZZ_LOG_SUFFIX = ".csv", ".tsv", ".txt" (plain numbers), ".jsonl" or ".npy". Every column is selected and the
 // file is read to its end in blocks; the reader promises finite values and a 1-based line (record) number per row.
+#include <algorithm>
 #include <vector>
 
 #include "foglab/io/log_reader.hpp"
@@ -18,9 +19,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<std::size_t> all(columns);
     for (std::size_t c = 0; c < columns; ++c) all[c] = c;
     reader->select(all);
-    std::vector<double> block(columns * 64);
+    // Blocks of about 4096 values, whatever the width: the harness must not be what allocates wildly.
+    const std::size_t block_rows = std::max<std::size_t>(1, 4096 / columns);
+    std::vector<double> block(columns * block_rows);
     while (const std::size_t rows = reader->read(block)) {
-      if (rows > 64) fuzz::fuzz_fail("read() filled more rows than fit");
+      if (rows > block_rows) fuzz::fuzz_fail("read() filled more rows than fit");
       for (std::size_t i = 0; i < rows * columns; ++i) fuzz::expect_finite(block[i], "a log value");
       for (std::size_t r = 0; r < rows; ++r) {
         if (reader->line_of(r) < 1) fuzz::fuzz_fail("a row without a line number");
