@@ -2,6 +2,10 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# ccache (installed by scripts/install-deps) with paths relative to the checkout, so that another clone of the same
+# sources (CI's) reuses the objects of earlier builds on the machine.
+export CCACHE_BASEDIR := $(CURDIR)
+LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # make sanitize: the whole suite under ASan + UBSan, in its own build folder (docs/reliability.md), at -O1 (the
 # sanitizers' usual level: Eigen-heavy files compile much faster than at -O3).
 SANITIZE_DIR ?= build-sanitize
@@ -19,7 +23,7 @@ deps:
 	@bash scripts/install-deps
 
 configure: deps
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) $(CMAKE_FLAGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
@@ -37,7 +41,7 @@ run: build
 	@bash scripts/run-flagship $(BUILD_DIR)/foglab
 
 sanitize: deps
-	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DFOGLAB_BUILD_BENCH=OFF \
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DFOGLAB_BUILD_BENCH=OFF $(LAUNCHER) \
 	  "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
 	  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
 	  $(CMAKE_FLAGS) >/dev/null
@@ -46,7 +50,7 @@ sanitize: deps
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
 
 fuzz: deps
-	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 -DFOGLAB_FUZZ=ON \
+	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 -DFOGLAB_FUZZ=ON $(LAUNCHER) \
 	  -DFOGLAB_BUILD_TESTS=OFF -DFOGLAB_BUILD_BENCH=OFF $(CMAKE_FLAGS) >/dev/null
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target foglab_fuzz_targets
 	@bash scripts/run-fuzz $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)

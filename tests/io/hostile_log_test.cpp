@@ -153,6 +153,25 @@ TEST(LogLimits, OverlongLineIsRefused) {
   EXPECT_NE(m.find(p + ":2: line longer than 1 MiB"), std::string::npos) << m;
 }
 
+// Wide headers (fuzz/findings: a CSV header of 200000 names took over 30 s in a quadratic duplicate check; a JSON
+// Lines object of 50000 keys 3.4 s in ordered_json's linear key search): refused at kMaxLogColumns + 1, at once.
+TEST(LogLimits, WideHeadersAreRefusedBeforeTheirCostGrows) {
+  TempDir d;
+  std::string csv, jsonl = "{";
+  for (int i = 0; i < 50000; ++i) {
+    csv += (i ? ",c" : "c") + std::to_string(i);
+    jsonl += (i ? ",\"c" : "\"c") + std::to_string(i) + "\": 1";
+  }
+  const auto c = d.write("wide.csv", csv + "\n");
+  const auto j = d.write("wide.jsonl", jsonl + "}\n");
+  for (const auto& p : {c, j}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string m = error_of(p);
+    EXPECT_NE(m.find("4096"), std::string::npos) << m;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0) << p;
+  }
+}
+
 TEST(LogLimits, ValueBoundsNameFileLineAndColumn) {
   TempDir d;
   const auto p = d.write("big.csv", "time_s,rate_deg_per_h\n0,1\n0.01,1e308\n");

@@ -72,8 +72,18 @@ class JsonLinesLogReader final : public LogReader {
   }
 
  private:
+  // An ordered_json object finds its keys by linear search, so an object of n keys costs n^2 / 2 comparisons to
+  // build: the parse stops at the first key beyond kMaxLogColumns of the top-level object (depth 1), before that.
   nlohmann::ordered_json parse(std::string_view line, long number) const {
-    nlohmann::ordered_json j = nlohmann::ordered_json::parse(line, nullptr, false);
+    std::size_t keys = 0;
+    const auto count_keys = [&](int depth, nlohmann::ordered_json::parse_event_t event, nlohmann::ordered_json&) {
+      if (event == nlohmann::ordered_json::parse_event_t::key && depth == 1 && ++keys > kMaxLogColumns) {
+        throw InputError(located_message(path_, number, "",
+                                         "more than " + std::to_string(kMaxLogColumns) + " keys, the columns a log may have"));
+      }
+      return true;
+    };
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(line, count_keys, false);
     if (j.is_discarded()) {
       throw InputError(located_message(path_, number, "",
                                        lines_.last_line_unterminated() ? "truncated JSON (the file ends inside it)"
