@@ -7,7 +7,8 @@
 namespace foglab {
 
 namespace {
-constexpr std::size_t kChunk = std::size_t{1} << 20;
+// The read size and the first buffer: 64 KiB (a small file costs no 1 MiB allocation); longer lines grow the buffer.
+constexpr std::size_t kChunk = std::size_t{1} << 16;
 }
 
 LineSource::LineSource(const std::string& path, std::string_view what)
