@@ -34,8 +34,11 @@ struct FirstLoop final {
     const std::int64_t s = integrator.step(error_units);
     if (proportional_q == 0) return s;
     // Saturated like the integrator's register: a ramp step stays in [-pi, pi).
-    return std::clamp(s - static_cast<std::int64_t>((static_cast<int128>(error_units) * proportional_q) >> 32),
-                      -kPiUnits, kPiUnits - 1);
+    const std::int64_t step = s - static_cast<std::int64_t>((static_cast<int128>(error_units) * proportional_q) >> 32);
+    if (static_cast<std::uint64_t>(step + kPiUnits) >= static_cast<std::uint64_t>(kTwoPiUnits)) [[unlikely]] {
+      return step < 0 ? -kPiUnits : kPiUnits - 1;
+    }
+    return step;
   }
 
   Params params;

@@ -32,7 +32,13 @@ struct RateIntegrator final {
   std::int64_t step(std::int64_t error_units) noexcept {
     // |d| < 2^60 (the engines bound their inputs), so the product's top bits and the difference fit in 64 bits.
     const std::int64_t next = rate - static_cast<std::int64_t>((static_cast<int128>(error_units) * gain_q) >> 32);
-    rate = std::clamp(next, -kPiUnits, kPiUnits - 1);
+    // One unsigned compare and a branch that a working loop never takes: no data dependence on the loop's chain
+    // (a select here would lengthen every step's latency).
+    if (static_cast<std::uint64_t>(next + kPiUnits) >= static_cast<std::uint64_t>(kTwoPiUnits)) [[unlikely]] {
+      rate = next < 0 ? -kPiUnits : kPiUnits - 1;
+    } else {
+      rate = next;
+    }
     return rate;
   }
 
