@@ -3,10 +3,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -153,23 +155,36 @@ TEST(LogLimits, OverlongLineIsRefused) {
   EXPECT_NE(m.find(p + ":2: line longer than 1 MiB"), std::string::npos) << m;
 }
 
-// Wide headers (fuzz/findings: a CSV header of 200000 names took over 30 s in a quadratic duplicate check; a JSON
-// Lines object of 50000 keys 3.4 s in ordered_json's linear key search): refused at kMaxLogColumns + 1, at once.
-TEST(LogLimits, WideHeadersAreRefusedBeforeTheirCostGrows) {
-  TempDir d;
-  std::string csv, jsonl = "{";
-  for (int i = 0; i < 50000; ++i) {
-    csv += (i ? ",c" : "c") + std::to_string(i);
-    jsonl += (i ? ",\"c" : "\"c") + std::to_string(i) + "\": 1";
-  }
-  const auto c = d.write("wide.csv", csv + "\n");
-  const auto j = d.write("wide.jsonl", jsonl + "}\n");
-  for (const auto& p : {c, j}) {
+// Wide headers (fuzz findings: a CSV header of 200000 names took over 30 s in a quadratic duplicate check; a JSON
+// Lines object of 50000 keys 3.4 s in ordered_json's linear key search): refused at kMaxLogColumns + 1, at a cost
+// linear in the header. The check is relative, so that it holds on a slow or loaded machine and under sanitizers:
+// 64000 columns against 4100 cost 15.6 times as much if linear, 244 times if quadratic; the bound is 60.
+double seconds_to_refuse(const std::string& path) {
+  double best = 1e300;
+  for (int i = 0; i < 3; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string m = error_of(p);
+    const std::string m = error_of(path);
     EXPECT_NE(m.find("4096"), std::string::npos) << m;
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0) << p;
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  return best;
+}
+
+TEST(LogLimits, WideHeadersAreRefusedAtALinearCost) {
+  TempDir d;
+  auto write = [&](int columns) {
+    std::string csv, jsonl = "{";
+    for (int i = 0; i < columns; ++i) {
+      csv += (i ? ",c" : "c") + std::to_string(i);
+      jsonl += (i ? ",\"c" : "\"c") + std::to_string(i) + "\": 1";
+    }
+    const std::string n = std::to_string(columns);
+    return std::pair{d.write("wide" + n + ".csv", csv + "\n"), d.write("wide" + n + ".jsonl", jsonl + "}\n")};
+  };
+  const auto [csv_small, jsonl_small] = write(4100);
+  const auto [csv_large, jsonl_large] = write(64000);
+  EXPECT_LT(seconds_to_refuse(csv_large), 60.0 * seconds_to_refuse(csv_small) + 0.05);
+  EXPECT_LT(seconds_to_refuse(jsonl_large), 60.0 * seconds_to_refuse(jsonl_small) + 0.05);
 }
 
 TEST(LogLimits, ValueBoundsNameFileLineAndColumn) {
