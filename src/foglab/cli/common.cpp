@@ -66,13 +66,7 @@ double parse_rate_arg(const std::string& text, const std::string& option, const 
 
 void check_unambiguous_rate(double input_rad_per_s, const std::string& option, const std::string& text,
                             const GyroConfig& config) {
-  const double ks = derive(config).sagnac_scale_s;
-  const double max_phase = max_input_phase_rad(config);
-  if (!(std::abs(input_rad_per_s) * ks <= max_phase)) {
-    throw InputError(fmt::format("{}: {} puts the input rate outside the closed loop's unambiguous range +-{:.6g} "
-                                 "deg/s (pi less the crosstalk's max |e| and 8 sigma of phase noise)",
-                                 option, text, std::max(0.0, max_phase) / ks * kDegPerRad));
-  }
+  check_input_rate(input_rad_per_s, config, option + ": " + text);
 }
 
 void print_json(const nlohmann::ordered_json& object) {

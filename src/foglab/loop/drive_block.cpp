@@ -34,6 +34,16 @@ double max_input_phase_rad(const GyroConfig& c) {
   return max_input_phase_rad(max_e, derive(c).phase_noise_rad_per_tau);
 }
 
+void check_input_rate(double input_rad_per_s, const GyroConfig& config, const std::string& what) {
+  const double ks = derive(config).sagnac_scale_s;
+  const double max_phase = max_input_phase_rad(config);
+  if (!(std::abs(input_rad_per_s) * ks <= max_phase)) {
+    throw InputError(fmt::format("{} puts the input rate outside the closed loop's unambiguous range +-{:.6g} deg/s "
+                                 "(pi less the crosstalk's max |e| and 8 sigma of phase noise)",
+                                 what, std::max(0.0, max_phase) / ks * kDegPerRad));
+  }
+}
+
 void check_sagnac_phase(double phi_s_rad, double max_phi_s_rad, double sagnac_scale_s) {
   if (!(std::abs(phi_s_rad) <= max_phi_s_rad)) {
     throw InputError(fmt::format(

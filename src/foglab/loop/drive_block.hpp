@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/config/gyro_config.hpp"
@@ -24,6 +25,11 @@ namespace foglab {
 double max_input_phase_rad(double max_abs_crosstalk_rad, double noise_sigma_rad);
 // The same for a gyro: max|e| over its ramp range (the phase-domain crosstalk model), sigma_w of its [noise].
 double max_input_phase_rad(const GyroConfig& config);
+
+// Throws InputError("<what> puts the input rate outside the closed loop's unambiguous range ...") when the input
+// rate (rad/s: true, earth and injected rate together) is beyond max_input_phase_rad(config) / K_s. `what` names
+// the option or the value the rate came from.
+void check_input_rate(double input_rad_per_s, const GyroConfig& config, const std::string& what);
 
 // Throws InputError when |phi_s| is beyond max_phi_s_rad; the message gives both as rates (K_s: the Sagnac scale).
 void check_sagnac_phase(double phi_s_rad, double max_phi_s_rad, double sagnac_scale_s);

@@ -292,16 +292,11 @@ namespace {
 // The sweep's ends, with the true rate and the earth rate, inside the loop's unambiguous range (drive_block.hpp):
 // refused before any simulation, naming the options.
 void check_sweep_range(const GyroConfig& c, const DeadbandOptions& o) {
-  const DerivedQuantities d = derive(c);
-  const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
-  const double max_rate = max_input_phase_rad(c) / d.sagnac_scale_s;
+  const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(derive(c).earth_rate_input_deg_per_h);
   for (const double end : {o.from_rad_per_s, o.to_rad_per_s}) {
-    if (!(std::abs(end + offset) <= max_rate)) {
-      throw InputError(fmt::format("--from/--to: the sweep reaches {:.6g} deg/h (with the true and the earth rate), "
-                                   "beyond the closed loop's unambiguous range +-{:.6g} deg/h on this gyro",
-                                   rad_per_s_to_deg_per_h(end + offset),
-                                   rad_per_s_to_deg_per_h(std::max(0.0, max_rate))));
-    }
+    check_input_rate(end + offset, c,
+                     fmt::format("--from/--to: the sweep's end ({:.6g} deg/h with the true and the earth rate)",
+                                 rad_per_s_to_deg_per_h(end + offset)));
   }
 }
 
