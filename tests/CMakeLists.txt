@@ -1,6 +1,7 @@
 include(GoogleTest)
 # One executable per folder of tests, each *_test.cpp in it picked up by foglab_add_test.
 foglab_add_test(support DEPS foglab::core)
+foglab_add_test(architecture DEPS foglab::core)
 foglab_add_test(core DEPS foglab::core)
 foglab_add_test(config DEPS foglab::config)
 foglab_add_test(plant DEPS foglab::plant)

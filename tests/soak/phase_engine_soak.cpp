@@ -30,7 +30,7 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 #include "foglab/stimulus/rate_source.hpp"
 
 namespace foglab {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "foglab/core/constants.hpp"
-#include "foglab/plant/earth_rate.hpp"
+#include "foglab/core/earth_rate.hpp"
 
 namespace foglab {
 
@@ -21,8 +21,9 @@ DerivedQuantities derive(const GyroConfig& config) {
   d.lsb_per_tau_per_deg_per_h = 1.0 / d.lsb_rate_deg_per_h;
   d.reset_frequency_hz_per_deg_per_h = d.sagnac_scale_s * deg_per_h_to_rad_per_s(1.0) / (kTwoPi * d.tau_s);
   d.earth_rate_horizontal_deg_per_h = rad_per_s_to_deg_per_h(earth_rate_horizontal_rad_per_s(config.site.latitude_deg));
-  d.earth_rate_input_deg_per_h = rad_per_s_to_deg_per_h(earth_rate_input_rad_per_s(
-      config.site.latitude_deg, config.mount.axis_azimuth_deg, config.mount.axis_elevation_deg));
+  d.earth_rate_input_rad_per_s = earth_rate_input_rad_per_s(config.site.latitude_deg, config.mount.axis_azimuth_deg,
+                                                             config.mount.axis_elevation_deg);
+  d.earth_rate_input_deg_per_h = rad_per_s_to_deg_per_h(d.earth_rate_input_rad_per_s);
   d.max_rate_deg_per_s = kPi / d.sagnac_scale_s * kDegPerRad;
   d.phase_noise_rad_per_tau =
       deg_per_sqrt_h_to_rad_per_sqrt_s(config.noise.arw_deg_per_sqrt_h) * d.sagnac_scale_s / std::sqrt(d.tau_s);

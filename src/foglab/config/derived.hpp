@@ -25,7 +25,8 @@ struct DerivedQuantities {
   double lsb_per_tau_per_deg_per_h = 0.0;       // DAC LSB per tau at 1 deg/h
   double reset_frequency_hz_per_deg_per_h = 0.0;  // ramp resets per second at 1 deg/h
   double earth_rate_horizontal_deg_per_h = 0.0;
-  double earth_rate_input_deg_per_h = 0.0;       // earth-rate component about the mounted axis
+  double earth_rate_input_rad_per_s = 0.0;       // earth-rate component about the mounted axis (core/earth_rate.hpp)
+  double earth_rate_input_deg_per_h = 0.0;       // the same in deg/h
   double max_rate_deg_per_s = 0.0;               // |phi_s| = pi: the unambiguous range of the closed loop
   double phase_noise_rad_per_tau = 0.0;          // sigma_w of [noise]
   std::int64_t steps_per_output = 0;             // transit times per output sample

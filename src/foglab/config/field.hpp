@@ -8,9 +8,9 @@
 #pragma once
 
 #include <limits>
-#include <span>
 #include <string_view>
-#include <utility>
+
+#include "foglab/core/enum_names.hpp"
 
 namespace foglab {
 
@@ -24,16 +24,5 @@ struct FieldInfo {
   bool required = false;
   bool is_path = false;   // a string that names a file, relative to the config file
 };
-
-template <class E>
-using EnumNames = std::span<const std::pair<std::string_view, E>>;
-
-template <class E>
-std::string_view enum_to_name(E value) {
-  for (const auto& [name, v] : enum_names(E{})) {
-    if (v == value) return name;
-  }
-  return "?";
-}
 
 }  // namespace foglab

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 
 namespace foglab {
 

@@ -8,10 +8,9 @@
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 #include "foglab/loop/ramp.hpp"
 #include "foglab/plant/crosstalk.hpp"
-#include "foglab/plant/earth_rate.hpp"
 
 namespace foglab {
 
@@ -57,8 +56,7 @@ void check_sagnac_phase(double phi_s_rad, double max_phi_s_rad, double sagnac_sc
 DriveInput drive_input(const GyroConfig& c, const DerivedQuantities& d, bool include_earth_rate) {
   DriveInput in{d.tau_s, d.sagnac_scale_s, 0.0, 0.0};
   if (include_earth_rate) {
-    in.earth_rate_rad_per_s =
-        earth_rate_input_rad_per_s(c.site.latitude_deg, c.mount.axis_azimuth_deg, c.mount.axis_elevation_deg);
+    in.earth_rate_rad_per_s = d.earth_rate_input_rad_per_s;
   }
   const double arw_rad_per_sqrt_s = deg_per_sqrt_h_to_rad_per_sqrt_s(c.noise.arw_deg_per_sqrt_h);
   in.noise_sigma_units = arw_rad_per_sqrt_s * d.sagnac_scale_s / std::sqrt(d.tau_s) * kUnitsPerRad;

@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "foglab/core/error.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 #include "foglab/loop/rate_integrator.hpp"
 
 namespace foglab {

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "foglab/config/derived.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 
 namespace foglab {
 

@@ -8,7 +8,6 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/loop/drive_block.hpp"
-#include "foglab/plant/earth_rate.hpp"
 
 namespace foglab {
 namespace {

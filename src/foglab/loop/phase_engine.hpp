@@ -34,7 +34,7 @@
 #include "foglab/core/rng.hpp"
 #include "foglab/loop/dac_step.hpp"
 #include "foglab/loop/output_period.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 #include "foglab/loop/ramp.hpp"
 #include "foglab/loop/rate_integrator.hpp"
 #include "foglab/loop/suppression.hpp"

@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "foglab/core/error.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 
 namespace foglab {
 

@@ -7,7 +7,6 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/plant/detector_noise.hpp"
-#include "foglab/plant/earth_rate.hpp"
 
 namespace foglab {
 namespace {
@@ -113,8 +112,7 @@ SampleEngine::SampleEngine(const GyroConfig& config, RateSourcePtr applied_rate,
   injector_tracks_vpi_ = config.injector.track_vpi;
   injector_untracked_v_ = dac_.v_lsb * (1.0 + config.sample.dac_gain_error) * injector_gain_;
   if (options.include_earth_rate) {
-    earth_rate_rad_per_s_ = earth_rate_input_rad_per_s(config.site.latitude_deg, config.mount.axis_azimuth_deg,
-                                                       config.mount.axis_elevation_deg);
+    earth_rate_rad_per_s_ = derived_.earth_rate_input_rad_per_s;
   }
   const int length = segment_length(config);
   duty_ = static_cast<double>(length - skip_) / length;

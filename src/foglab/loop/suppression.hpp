@@ -38,7 +38,7 @@
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/rng.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 
 namespace foglab {
 

@@ -1,7 +1,7 @@
 #include "foglab/plant/crosstalk_code_table.hpp"
 
 #include "foglab/core/constants.hpp"
-#include "foglab/loop/phase_units.hpp"
+#include "foglab/core/phase_units.hpp"
 #include "foglab/plant/crosstalk.hpp"
 
 namespace foglab {

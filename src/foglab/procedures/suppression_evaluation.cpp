@@ -16,7 +16,6 @@
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/ramp.hpp"
 #include "foglab/loop/sample_engine.hpp"
-#include "foglab/plant/earth_rate.hpp"
 
 namespace foglab {
 namespace {
@@ -148,8 +147,7 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
   const auto dwell = static_cast<std::int64_t>(std::ceil(dwell_s / der.tau_s));
   const auto noise_dwell =
       std::max(dwell, static_cast<std::int64_t>(std::ceil(o.noise_duration_s / der.tau_s)));
-  const double earth = earth_rate_input_rad_per_s(config.site.latitude_deg, config.mount.axis_azimuth_deg,
-                                                  config.mount.axis_elevation_deg);
+  const double earth = der.earth_rate_input_rad_per_s;
   const double c = design.centre_rad_per_s;
   const double h = design.half_width_rad_per_s;
 

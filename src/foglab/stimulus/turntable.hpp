@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "foglab/core/constants.hpp"
-#include "foglab/plant/earth_rate.hpp"
+#include "foglab/core/earth_rate.hpp"
 #include "foglab/stimulus/rate_source.hpp"
 
 namespace foglab {

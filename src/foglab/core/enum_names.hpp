@@ -1,0 +1,22 @@
+// Name tables of enums: an enum E provides `constexpr EnumNames<E> enum_names(E)` (found by ADL), a span of
+// {name, value} pairs, and config keys, CLI choices and result fields are written and read by those names.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <utility>
+
+namespace foglab {
+
+template <class E>
+using EnumNames = std::span<const std::pair<std::string_view, E>>;
+
+template <class E>
+std::string_view enum_to_name(E value) {
+  for (const auto& [name, v] : enum_names(E{})) {
+    if (v == value) return name;
+  }
+  return "?";
+}
+
+}  // namespace foglab

@@ -1,0 +1,89 @@
+// The layer order of src/foglab (README "Architecture", docs/architecture.md), enforced on the include graph:
+//   core < config < plant < stimulus < loop < procedures < report < cli,
+// with analysis and io beside config on core alone (generic numerics and files that know no gyro), used from
+// procedures up. A file of layer L may include a header of layer M only if M is L itself or one that L builds on
+// (kAllowed); every `#include "foglab/<layer>/..."` of every file under src/foglab is checked.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// What each layer builds on (besides itself).
+const std::map<std::string, std::set<std::string>> kAllowed = {
+    {"core", {}},
+    {"config", {"core"}},
+    {"plant", {"core", "config"}},
+    {"stimulus", {"core"}},
+    {"loop", {"core", "config", "plant", "stimulus"}},
+    {"analysis", {"core"}},
+    {"io", {"core"}},
+    {"procedures", {"core", "config", "plant", "stimulus", "loop", "analysis", "io"}},
+    {"report", {"core", "config", "plant", "stimulus", "loop", "analysis", "io", "procedures"}},
+    {"cli", {"core", "config", "plant", "stimulus", "loop", "analysis", "io", "procedures", "report"}},
+};
+
+struct Violation {
+  std::string file;
+  int line;
+  std::string text;
+};
+
+// The includes of `text` (a file of `layer`) that run up or across the order, with their line numbers.
+std::vector<Violation> violations_in(const std::string& layer, const std::string& file, std::istream& text) {
+  static const std::regex include(R"re(^\s*#\s*include\s*[<"]foglab/([a-z_]+)/)re");
+  std::vector<Violation> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(text, line)) {
+    ++number;
+    std::smatch m;
+    if (!std::regex_search(line, m, include)) continue;
+    const std::string target = m[1];
+    const auto it = kAllowed.find(layer);
+    const bool ok = target == layer || (it != kAllowed.end() && it->second.count(target) > 0);
+    if (!ok) out.push_back({file, number, line});
+  }
+  return out;
+}
+
+TEST(Layering, TheCheckFindsAnIncludeThatRunsUp) {
+  std::istringstream up("#include <cmath>\n#include \"foglab/core/error.hpp\"\n  #include \"foglab/loop/ramp.hpp\"\n");
+  const auto v = violations_in("plant", "x.cpp", up);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].line, 3);
+  std::istringstream across("#include \"foglab/io/log_reader.hpp\"\n");
+  EXPECT_EQ(violations_in("analysis", "y.cpp", across).size(), 1u);
+  std::istringstream down("#include \"foglab/analysis/allan_deviation.hpp\"\n#include \"foglab/loop/ramp.hpp\"\n");
+  EXPECT_TRUE(violations_in("procedures", "z.cpp", down).empty());
+}
+
+TEST(Layering, NoIncludeInSrcRunsUpTheLayerOrder) {
+  const fs::path root = fs::path(FOGLAB_SOURCE_DIR) / "src" / "foglab";
+  ASSERT_TRUE(fs::is_directory(root)) << root;
+  int files = 0;
+  std::vector<Violation> all;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".hpp" && ext != ".cpp") continue;
+    const std::string layer = fs::relative(entry.path(), root).begin()->string();
+    ASSERT_TRUE(kAllowed.count(layer)) << "a folder of src/foglab with no place in the layer order: " << layer;
+    std::ifstream in(entry.path());
+    for (auto& v : violations_in(layer, fs::relative(entry.path(), root).string(), in)) all.push_back(v);
+    ++files;
+  }
+  EXPECT_GT(files, 100);
+  for (const auto& v : all) ADD_FAILURE() << v.file << ":" << v.line << ": runs up the layers: " << v.text;
+}
+
+}  // namespace
