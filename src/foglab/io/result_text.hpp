@@ -1,0 +1,91 @@
+// Any result with a visit() (core/result_field.hpp) as the text summary of a command: one line per field marked
+// `summary`, "  <doc padded>  <value> <unit>", doubles to the field's significant digits, in visiting order. A
+// nested result marked `summary` contributes its own summary lines. Empty optionals read "none".
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "foglab/core/enum_names.hpp"
+#include "foglab/core/result_field.hpp"
+
+namespace foglab {
+
+template <class T>
+std::string summary_text(const T& result);
+
+namespace result_text_detail {
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+template <class T>
+struct IsSequence : std::false_type {};
+template <class T, class A>
+struct IsSequence<std::vector<T, A>> : std::true_type {};
+template <class T, std::size_t N>
+struct IsSequence<std::array<T, N>> : std::true_type {};
+
+struct Probe {
+  template <class U>
+  void operator()(std::string_view, const U&, const ResultField&) {}
+};
+template <class T>
+concept Visitable = requires(const T& t, Probe& p) { t.visit(p); };
+
+template <class T>
+std::string value_text(const T& value, const ResultField& f) {
+  if constexpr (IsOptional<T>::value) {
+    return value ? value_text(*value, f) : std::string("none");
+  } else if constexpr (IsSequence<T>::value) {
+    std::string s = "[";
+    for (const auto& x : value) s += (s.size() > 1 ? ", " : "") + value_text(x, f);
+    return s + "]";
+  } else if constexpr (Visitable<T>) {
+    return "\n" + summary_text(value);  // an element of an array of results
+  } else if constexpr (std::is_enum_v<T>) {
+    return std::string(enum_to_name(value));
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return value ? "yes" : "no";
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return fmt::format("{:.{}g}", f.scale * static_cast<double>(value), f.digits);
+  } else if constexpr (std::is_integral_v<T>) {
+    return fmt::format("{}", value);
+  } else {
+    return std::string(value);
+  }
+}
+
+struct TextVisitor {
+  std::string* out;
+  template <class T>
+  void operator()(std::string_view key, const T& value, const ResultField& f) {
+    if (!f.summary) return;
+    if constexpr (Visitable<T>) {
+      *out += summary_text(value);
+    } else {
+      const std::string_view label = f.doc.empty() ? key : f.doc;
+      *out += fmt::format("  {:<28} {}{}{}\n", label, value_text(value, f), f.unit.empty() ? "" : " ", f.unit);
+    }
+  }
+};
+
+}  // namespace result_text_detail
+
+template <class T>
+std::string summary_text(const T& result) {
+  std::string s;
+  result_text_detail::TextVisitor v{&s};
+  result.visit(v);
+  return s;
+}
+
+}  // namespace foglab
