@@ -14,13 +14,14 @@ foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/npy_log_reader.cpp io/timestamp_check.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_terms.cpp analysis/block_average.cpp
+foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/allan_analysis.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/integrated_angle.cpp
                  analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/ramp_density.cpp procedures/swept_fit.cpp
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
                  procedures/board_procedure.cpp procedures/suppression_evaluation.cpp
+                 procedures/constant_rate_run.cpp procedures/injector_sequence.cpp procedures/suppression_comparison.cpp procedures/board_run.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # report: the HTML reports. uPlot's JS and CSS (node_modules, installed by `make deps` with npm ci) and the page's own
 # renderer are embedded into a generated .cpp, so the binary needs no file at run time.

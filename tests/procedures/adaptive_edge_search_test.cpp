@@ -58,7 +58,7 @@ TEST(AdaptiveEdgeSearch, OnTheSampleEngine) {
   const double adc_zone = c.sample.adc_full_scale_v / std::ldexp(1.0, c.sample.adc_bits) /
                           (2.0 * c.sample.bias_level_v) / derive(c).sagnac_scale_s;
   DeadbandOptions o;
-  o.sample_engine = true;
+  o.engine = EngineKind::kSample;
   const AdaptiveSearchResult r = run_adaptive_search(c, o);
   EXPECT_NEAR(r.lower_rad_per_s, band->lower_rad, 0.02 * half + adc_zone);
   EXPECT_NEAR(r.upper_rad_per_s, band->upper_rad, 0.02 * half + adc_zone);

@@ -92,7 +92,7 @@ TEST(BoardProcedure, PapersProcedureWithoutInterAxisTermsReadsTheSelfBand) {
   ASSERT_TRUE(r.self_band_exists);
   // The single-axis procedure's fit finds static edges to well under 1% noise-free (tests/cli/deadband_test.cpp).
   const double half = 0.5 * (r.self_band_rad_per_s.upper_rad - r.self_band_rad_per_s.lower_rad);
-  EXPECT_EQ(r.deadband.source, "fit");
+  EXPECT_EQ(r.deadband.source, BandSource::kFit);
   EXPECT_NEAR(r.deadband.lower_rad_per_s, r.self_band_rad_per_s.lower_rad, 0.01 * half);
   EXPECT_NEAR(r.deadband.upper_rad_per_s, r.self_band_rad_per_s.upper_rad, 0.01 * half);
 }
@@ -150,7 +150,7 @@ TEST(BoardProcedure, PapersProcedureWithoutSelfTermShowsOnlyTheInjectorsBias) {
   EXPECT_NEAR(bias, 0.5 * amplitude, amplitude * 3.0 * t_wrap / duration);
   // No lock: the record never holds the output still across the term's band.
   const double width = r.deadband.upper_rad_per_s - r.deadband.lower_rad_per_s;
-  EXPECT_LT(width, 0.5 * amplitude) << r.deadband.source;
+  EXPECT_LT(width, 0.5 * amplitude) << enum_to_name(r.deadband.source);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ void expect_band(const GyroConfig& c, const DeadbandResult& r, const DeadbandOpt
   const auto band = lock_interval_rate_rad_per_s(c);
   ASSERT_TRUE(band.has_value());
   ASSERT_TRUE(r.fit_ok);
-  EXPECT_EQ(r.source, "fit");
+  EXPECT_EQ(r.source, BandSource::kFit);
   const double half = 0.5 * (band->upper_rad - band->lower_rad);
   const double k_rel = c.crosstalk.model == CrosstalkModel::kLinear ? c.crosstalk.k : c.crosstalk.amplitude_rad;
   const double tol = 2.0 * k_rel / c.loop.gain * half + o.sweep_rate_rad_per_s2 * r.record.block_s;
@@ -98,7 +98,7 @@ void expect_noisy_band(GyroConfig c, double sigma_r_rad) {
     c.noise.seed = seed;
     const DeadbandResult r = run_deadband(c, o);
     ASSERT_TRUE(r.fit_ok) << seed;
-    EXPECT_EQ(r.fit_model, "noise-aware");
+    EXPECT_EQ(r.fit_model, FitModel::kNoiseAware);
     // D read from the record's noise: a MAD estimate of sigma_b from at least ~200 of the 1000 blocks (those outside
     // the locked core and away from resets) has a relative sd of about 1.17 / sqrt(200) = 8 %: 3 sd.
     EXPECT_NEAR(r.locked_spread_rad, sigma_r_rad, 0.25 * sigma_r_rad);
@@ -212,7 +212,7 @@ TEST(InjectedSelfTest, AGyroWithoutCrosstalkHasNoBand) {
   const DeadbandResult r = run_deadband(c, o);
   EXPECT_FALSE(r.raw.found);
   EXPECT_FALSE(r.fit_ok);
-  EXPECT_EQ(r.source, "none");
+  EXPECT_EQ(r.source, BandSource::kNone);
 }
 
 TEST(InjectedSelfTest, OnTheSampleEngine) {
@@ -223,7 +223,7 @@ TEST(InjectedSelfTest, OnTheSampleEngine) {
   c.sample.samples_per_tau = 8;
   c.sample.skip_samples = 1;
   DeadbandOptions o = injected_over(c, 60.0 * derive(c).tau_s / c.crosstalk.k);
-  o.sample_engine = true;
+  o.engine = EngineKind::kSample;
   const DeadbandResult r = run_deadband(c, o);
   const auto band = lock_interval_rate_rad_per_s(c);
   ASSERT_TRUE(r.fit_ok);
@@ -243,7 +243,7 @@ TEST(InjectedSelfTest, AnInjectorThatDoesNotTrackVpiMisreadsByTheDacError) {
   c.sample.skip_samples = 1;
   c.sample.dac_gain_error = 0.03;
   DeadbandOptions o = injected_over(c, 60.0 * derive(c).tau_s / c.crosstalk.k);
-  o.sample_engine = true;
+  o.engine = EngineKind::kSample;
   const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
   c.injector.track_vpi = true;
   const DeadbandResult tracked = run_deadband(c, o);

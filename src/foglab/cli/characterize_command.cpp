@@ -2,7 +2,6 @@
 // levels over the architecture's whole range, the demodulated error e(R) at each, and the dead band the lock rule
 // predicts from it (loop/characterize.hpp). The phase engine reports its configured model per DAC code; the sample
 // engine lets e(R) emerge from the detection board, averaging N slots per level.
-#include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
@@ -12,8 +11,7 @@
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
 #include "foglab/cli/run_time_estimate.hpp"
-#include "foglab/config/derived.hpp"
-#include "foglab/core/constants.hpp"
+#include "foglab/io/result_json.hpp"
 #include "foglab/loop/characterize.hpp"
 #include "foglab/report/analysis_charts.hpp"
 
@@ -31,7 +29,6 @@ struct CharacterizeCliOptions {
 
 int run_characterize(const CharacterizeCliOptions& o) {
   const GyroConfig config = load_gyro(o.common);
-  const DerivedQuantities d = derive(config);
   check_report_option(o.report);
   const EngineKind kind = o.engine == "phase" ? EngineKind::kPhase : EngineKind::kSample;
   // The sample engine runs P x N transit times (1e6 x 1e8 at most); the phase engine reads its table per code.
@@ -40,40 +37,16 @@ int run_characterize(const CharacterizeCliOptions& o) {
                    config, o.allow_long, o.common.quiet);
   }
   const Characterization c = characterize(config, kind, {.points = o.points, .taus_per_point = o.taus});
-  const double lower = rad_per_s_to_deg_per_h(c.predicted_rate_rad_per_s.lower_rad);
-  const double upper = rad_per_s_to_deg_per_h(c.predicted_rate_rad_per_s.upper_rad);
-
-  nlohmann::ordered_json j;
-  j["engine"] = o.engine;
-  j["ramp_reset"] = std::string(enum_to_name(config.loop.ramp_reset));
-  j["crosstalk_model"] = std::string(enum_to_name(config.crosstalk.model));
-  j["crosstalk_source"] = std::string(enum_to_name(config.crosstalk.source));
-  j["points"] = o.points;
-  if (kind == EngineKind::kSample) j["taus_per_point"] = o.taus;
-  j["ramp_phase_rad"] = c.ramp_phase_rad;
-  j["error_rad"] = c.error_rad;
-  j["predicted_lower_deg_per_h"] = lower;
-  j["predicted_upper_deg_per_h"] = upper;
-  j["predicted_lower_applied_deg_per_h"] = lower - d.earth_rate_input_deg_per_h;
-  j["predicted_upper_applied_deg_per_h"] = upper - d.earth_rate_input_deg_per_h;
-  j["peak_to_peak_error_rad"] = c.predicted_phase.upper_rad - c.predicted_phase.lower_rad;
+  const nlohmann::ordered_json j = to_json(c);
   write_command_report(o.report, "characterize",
                        fmt::format("foglab characterize: {}, open-loop e(R) on the {} engine", config.name, o.engine),
                        config_to_json(config), j, {error_curve_chart(c.ramp_phase_rad, c.error_rad, o.engine)});
-  if (o.common.json) {
-    print_json(j);
-    return 0;
-  }
-  std::cout << fmt::format("foglab characterize: {} on the {} engine, {} levels over the {} range\n", config.name,
-                           o.engine, o.points, j["ramp_reset"].get<std::string>());
-  std::cout << fmt::format("  {:>16} {:>16}\n", "ramp_phase_rad", "error_rad");
+  std::string header = fmt::format("foglab characterize: {} on the {} engine\n  {:>16} {:>16}", config.name, o.engine,
+                                   "ramp_phase_rad", "error_rad");
   for (std::size_t i = 0; i < c.error_rad.size(); ++i) {
-    std::cout << fmt::format("  {:>16.6g} {:>16.6g}\n", c.ramp_phase_rad[i], c.error_rad[i]);
+    header += fmt::format("\n  {:>16.6g} {:>16.6g}", c.ramp_phase_rad[i], c.error_rad[i]);
   }
-  std::cout << fmt::format(
-      "  peak-to-peak e                 {:>14.6g} rad\n"
-      "  predicted dead band (input)    [{:.6g}, {:.6g}] deg/h\n",
-      j["peak_to_peak_error_rad"].get<double>(), lower, upper);
+  print_result(o.common, j, header, c);
   return 0;
 }
 

@@ -69,6 +69,28 @@ void check_unambiguous_rate(double input_rad_per_s, const std::string& option, c
   check_input_rate(input_rad_per_s, config, option + ": " + text);
 }
 
+void add_sweep_options(CLI::App& app, SweepCliOptions& o, const std::string& what) {
+  app.add_option("--from", o.from, "injected rate at the start of " + what + " (deg/h unless suffixed)");
+  app.add_option("--to", o.to, "injected rate at the end of " + what);
+  app.add_option("--sweep-rate", o.sweep_rate, "sweep rate, (deg/h)/s");
+}
+
+void parse_sweep_options(const SweepCliOptions& o, const DerivedQuantities& d, double offset, const GyroConfig& config,
+                         DeadbandOptions& out) {
+  if (!o.from.empty() || !o.to.empty()) {
+    if (o.from.empty() || o.to.empty()) throw InputError("--from and --to go together");
+    out.from_rad_per_s = parse_rate_arg(o.from, "--from", d);
+    out.to_rad_per_s = parse_rate_arg(o.to, "--to", d);
+    check_unambiguous_rate(offset + out.from_rad_per_s, "--from", o.from, config);
+    check_unambiguous_rate(offset + out.to_rad_per_s, "--to", o.to, config);
+    if (out.from_rad_per_s == out.to_rad_per_s) throw InputError("--from and --to: must differ");
+  }
+  if (!o.sweep_rate.empty()) {
+    out.sweep_rate_rad_per_s2 = parse_rate_arg(o.sweep_rate, "--sweep-rate", d);
+    if (!(out.sweep_rate_rad_per_s2 > 0.0)) throw InputError("--sweep-rate: must be positive ((deg/h)/s)");
+  }
+}
+
 void print_json(const nlohmann::ordered_json& object) {
   check_finite(object, "$");
   std::cout << object.dump(2) << '\n';

@@ -5,11 +5,9 @@
 //   npy  the csv's columns as a structured array of int64 (io/trace_writer.hpp)
 // With --out the format follows the file's extension (.csv, .npy, .hex/.mem, .h/.c); a --format that differs is an
 // error, so a .npy never holds text.
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -17,16 +15,14 @@
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/derived.hpp"
-#include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
-#include "foglab/io/atomic_file.hpp"
-#include "foglab/io/trace_writer.hpp"
-#include "foglab/stimulus/sigma_delta_injector.hpp"
+#include "foglab/io/result_json.hpp"
+#include "foglab/procedures/injector_sequence.hpp"
 
 namespace foglab::cli {
 namespace {
 
-struct InjectOptions {
+struct InjectCliOptions {
   CommonOptions common;
   std::string rate;
   std::int64_t taus = 0;
@@ -46,7 +42,7 @@ std::string format_of_extension(const std::string& path) {
 
 // The format to write: --out's extension decides when it names one, and a different --format is refused;
 // another extension (or stdout) takes --format. npy is binary: only into an .npy file.
-std::string chosen_format(const InjectOptions& o) {
+std::string chosen_format(const InjectCliOptions& o) {
   const std::string by_name = o.out.empty() ? "" : format_of_extension(o.out);
   if (!by_name.empty() && o.format_given && o.format != by_name) {
     throw InputError("--format " + o.format + ": --out " + o.out + " names the " + by_name + " format");
@@ -56,87 +52,22 @@ std::string chosen_format(const InjectOptions& o) {
   return format;
 }
 
-int run_inject(const InjectOptions& o) {
+int run_inject_cli(const InjectCliOptions& o) {
   const std::string format = chosen_format(o);
   const GyroConfig config = load_gyro(o.common);
-  const DerivedQuantities d = derive(config);
-  const double rate = parse_rate_arg(o.rate, "--rate", d);
-  const double lsb_per_tau = rate / d.lsb_rate_rad_per_s;
-  const double half_range = std::ldexp(1.0, config.loop.ramp_bits - 1);
-  if (std::abs(lsb_per_tau) >= half_range) {
-    throw InputError(fmt::format("--rate: {} is {:.6g} LSB per tau, beyond the DAC's +-{:.0f}", o.rate, lsb_per_tau,
-                                 half_range));
+  InjectOptions opt;
+  opt.rate_rad_per_s = parse_rate_arg(o.rate, "--rate", derive(config));
+  opt.taus = o.taus;
+  for (const auto& [name, value] : enum_names(InjectFormat{})) {
+    if (name == format) opt.format = value;
   }
-  const std::int64_t word = injector_rate_word(lsb_per_tau);
-  SigmaDeltaInjector injector(word);
-  InjectorDac dac(config.loop.ramp_bits);
-  const std::int64_t q = word >> SigmaDeltaInjector::kFractionBits;
-  const int hex_digits = (config.loop.ramp_bits + 3) / 4;
-
-  // The text streams out in pieces of about 1 MiB (1e8 taus of csv are ~2 GB): to the atomic file, to stdout, or
-  // nowhere (--json without --out prints only the JSON object).
-  std::unique_ptr<AtomicFile> file;
-  std::unique_ptr<TraceWriter> npy;
-  if (format == "npy") {
-    npy = make_trace_writer(o.out, {{"tau", true}, {"step_lsb", true}, {"dac_code", true}});
-  } else if (!o.out.empty()) {
-    file = std::make_unique<AtomicFile>(o.out);
-  }
-  std::string body;
-  auto flush = [&] {
-    if (file) file->write(body);
-    else if (!o.common.json) std::cout << body;
-    body.clear();
-  };
-  std::int64_t m = 0;
-  std::int64_t sum = 0;
-  if (format == "c") {
-    body += fmt::format(
-        "/* foglab inject: {} at {} ({:.9g} LSB per tau), {} taus. Generated; do not edit. */\n"
-        "#include <stdint.h>\n#define FOGLAB_INJECT_RATE_WORD INT64_C({})  /* LSB per tau, {} fraction bits */\n"
-        "#define FOGLAB_INJECT_TAUS {}\nstatic const int32_t foglab_inject_steps_lsb[FOGLAB_INJECT_TAUS] = {{\n",
-        config.name, o.rate, lsb_per_tau, o.taus, word, SigmaDeltaInjector::kFractionBits, o.taus);
-  } else if (format == "csv") {
-    body += "tau,step_lsb,dac_code\n";
-  }
-  for (std::int64_t i = 0; i < o.taus; ++i) {
-    const std::int64_t step = injector.step();
-    const std::uint64_t code = dac.step(step);
-    m += (step == q + 1);
-    sum += step;
-    if (format == "npy") {
-      const double row[] = {static_cast<double>(i), static_cast<double>(step), static_cast<double>(code)};
-      npy->write_row(row);
-      continue;
-    }
-    if (format == "csv") body += fmt::format("{},{},{}\n", i, step, code);
-    else if (format == "hex") body += fmt::format("{:0{}x}\n", code, hex_digits);
-    else body += fmt::format("{}{}", step, i + 1 < o.taus ? ((i + 1) % 32 ? "," : ",\n") : "\n};\n");
-    if (body.size() >= (1u << 20)) flush();
-  }
-  flush();
-  if (file) file->commit();
-  if (npy) npy->close();
-  const double achieved = static_cast<double>(sum) / static_cast<double>(o.taus) * d.lsb_rate_rad_per_s;
-
-  if (o.common.json) {
-    nlohmann::ordered_json j;
-    j["m"] = m;
-    j["n"] = o.taus;
-    j["q"] = q;
-    j["rate_deg_per_h"] = rad_per_s_to_deg_per_h(rate);
-    j["achieved_rate_deg_per_h"] = rad_per_s_to_deg_per_h(achieved);
-    j["rate_word"] = word;
-    j["rate_word_fraction_bits"] = SigmaDeltaInjector::kFractionBits;
-    j["long_run_rate_deg_per_h"] = rad_per_s_to_deg_per_h(
-        static_cast<double>(word) / static_cast<double>(SigmaDeltaInjector::kOne) * d.lsb_rate_rad_per_s);
-    j["format"] = format;
-    if (!o.out.empty()) j["out"] = o.out;
-    print_json(j);
-  } else if (!o.out.empty()) {
-    std::cout << fmt::format("foglab inject: {} taus, {} of them {} LSB and the rest {} LSB; achieved {:.9g} deg/h "
-                             "for {:.9g} deg/h; written to {}\n",
-                             o.taus, m, q + 1, q, rad_per_s_to_deg_per_h(achieved), rad_per_s_to_deg_per_h(rate), o.out);
+  opt.out_path = o.out;
+  opt.rate_label = o.rate;
+  // Without --out the sequence goes to stdout, unless --json (then stdout holds only the JSON object).
+  if (o.out.empty() && !o.common.json) opt.text = [](std::string_view text) { std::cout << text; };
+  const InjectResult r = run_inject(config, opt);
+  if (o.common.json || !o.out.empty()) {
+    print_result(o.common, to_json(r), fmt::format("foglab inject: {}", config.name), r);
   }
   return 0;
 }
@@ -144,7 +75,7 @@ int run_inject(const InjectOptions& o) {
 }  // namespace
 
 Command register_inject(CLI::App& root) {
-  auto o = std::make_shared<InjectOptions>();
+  auto o = std::make_shared<InjectCliOptions>();
   CLI::App* app = root.add_subcommand("inject", "the simulated-rate injector's step sequence");
   add_gyro_options(*app, o->common);
   app->add_option("--rate", o->rate, "simulated rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->required();
@@ -157,7 +88,7 @@ Command register_inject(CLI::App& root) {
                   "write the sequence to FILE (atomically) instead of stdout; .csv, .npy, .hex/.mem, .h/.c pick the "
                   "format")
       ->check(non_empty_file_name());
-  return {app, [o] { return run_inject(*o); }};
+  return {app, [o] { return run_inject_cli(*o); }};
 }
 
 }  // namespace foglab::cli

@@ -125,40 +125,4 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
   return log;
 }
 
-nlohmann::ordered_json timestamps_json(const TimestampReport& t) {
-  nlohmann::ordered_json j;
-  j["samples"] = t.samples;
-  j["first_s"] = t.first_s;
-  j["last_s"] = t.last_s;
-  j["mean_interval_s"] = t.mean_interval_s;
-  j["min_interval_s"] = t.min_interval_s;
-  j["max_interval_s"] = t.max_interval_s;
-  j["jitter_rms_s"] = t.jitter_rms_s;
-  j["reference_interval_s"] = t.reference_interval_s;
-  j["gaps"] = t.gaps;
-  j["largest_gap_s"] = t.largest_gap_s;
-  j["first_gap_line"] = t.first_gap_line;
-  return j;
-}
-
-std::vector<std::string> timestamp_warnings(const TimestampReport& t, double nominal) {
-  std::vector<std::string> w;
-  if (t.samples < 2) return w;
-  if (t.jitter_rms_s > 0.01 * t.mean_interval_s) {
-    w.push_back(fmt::format("time is jittered: interval rms {:.3g} s about a mean of {:.6g} s{}", t.jitter_rms_s,
-                            t.mean_interval_s, nominal > 0.0 ? "" : "; tau0 is the mean interval (--rate-hz sets it)"));
-  }
-  if (t.gaps > 0) {
-    w.push_back(fmt::format("{} gap(s) longer than {:g} x {:.6g} s, the largest {:.6g} s, the first ending at line "
-                            "{}: Allan deviation assumes uniform sampling",
-                            t.gaps, TimestampCheck::kGapFactor, t.reference_interval_s, t.largest_gap_s,
-                            t.first_gap_line));
-  }
-  if (nominal > 0.0 && std::abs(t.mean_interval_s - nominal) > 0.01 * nominal) {
-    w.push_back(fmt::format("the mean interval {:.6g} s differs from --rate-hz's {:.6g} s by more than 1%",
-                            t.mean_interval_s, nominal));
-  }
-  return w;
-}
-
 }  // namespace foglab::cli

@@ -68,7 +68,5 @@ OpenedLog open_rate_log(const LogOptions& options, bool want_applied, bool allow
 // The rate-unit factor to deg/h for `units` (lsb needs --gyro).
 double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path);
 
-nlohmann::ordered_json timestamps_json(const TimestampReport& report);
-std::vector<std::string> timestamp_warnings(const TimestampReport& report, double nominal_interval_s);
 
 }  // namespace foglab::cli

@@ -16,7 +16,9 @@ inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 inline constexpr double kSecondsPerHour = 3600.0;
 
 constexpr double deg_per_h_to_rad_per_s(double x) { return x * kRadPerDeg / kSecondsPerHour; }
-constexpr double rad_per_s_to_deg_per_h(double x) { return x * kDegPerRad * kSecondsPerHour; }
+// 1 rad/s in deg/h; the result writers scale by it too (core/result_field.hpp), so both give the same bits.
+inline constexpr double kDegPerHPerRadPerS = kDegPerRad * kSecondsPerHour;
+constexpr double rad_per_s_to_deg_per_h(double x) { return x * kDegPerHPerRadPerS; }
 constexpr double deg_per_s_to_rad_per_s(double x) { return x * kRadPerDeg; }
 // Angle random walk: 1 deg/sqrt(h) = (pi/180) / 60 rad/sqrt(s).
 constexpr double deg_per_sqrt_h_to_rad_per_sqrt_s(double x) { return x * kRadPerDeg / 60.0; }

@@ -8,7 +8,8 @@
 //                                            .summary = true});
 //     v("fit", fit, {});  // a nested result: a JSON object
 //   }
-// The first argument is the binding JSON key (SPEC.md); `scale` converts the stored value to the key's unit.
+// The first argument is the binding JSON key (SPEC.md); `scale` converts the stored value to the key's unit
+// (kDegPerHPerRadPerS of core/constants.hpp: rad/s to deg/h, and rad/s^2 to (deg/h)/s).
 // Value types: double, integers, bool, std::string, enums with an `enum_names(E)` table found by ADL (written by
 // name), std::optional<T> (null when empty), std::vector<T> and std::array<T, N> of those (arrays), and nested
 // structs with a visit() of their own (objects; a vector of them is an array of objects).
@@ -27,8 +28,5 @@ struct ResultField {
   bool summary = false;        // one of the lines of the text summary
   int digits = 6;              // significant digits in the text summary
 };
-
-// Stored rad/s written as deg/h; rad/s^2 as (deg/h)/s.
-inline constexpr double kDegPerHPerRadPerS = kDegPerRad * kSecondsPerHour;
 
 }  // namespace foglab

@@ -73,7 +73,7 @@ struct TextVisitor {
       *out += summary_text(value);
     } else {
       const std::string_view label = f.doc.empty() ? key : f.doc;
-      *out += fmt::format("  {:<28} {}{}{}\n", label, value_text(value, f), f.unit.empty() ? "" : " ", f.unit);
+      *out += fmt::format("  {:<30} {}{}{}\n", label, value_text(value, f), f.unit.empty() ? "" : " ", f.unit);
     }
   }
 };

@@ -23,7 +23,26 @@ struct TimestampReport {
   std::int64_t gaps = 0;
   double largest_gap_s = 0.0;
   long first_gap_line = 0;
+
+  template <class V>
+  void visit(V& v) const {
+    v("samples", samples, {});
+    v("first_s", first_s, {});
+    v("last_s", last_s, {});
+    v("mean_interval_s", mean_interval_s, {});
+    v("min_interval_s", min_interval_s, {});
+    v("max_interval_s", max_interval_s, {});
+    v("jitter_rms_s", jitter_rms_s, {});
+    v("reference_interval_s", reference_interval_s, {});
+    v("gaps", gaps, {});
+    v("largest_gap_s", largest_gap_s, {});
+    v("first_gap_line", first_gap_line, {});
+  }
 };
+
+// What makes a log's time doubtful for an Allan deviation: jitter beyond 1 % of the mean interval, gaps, or a mean
+// interval 1 % off the nominal one (nominal_interval_s > 0: --rate-hz).
+std::vector<std::string> timestamp_warnings(const TimestampReport& report, double nominal_interval_s);
 
 class TimestampCheck {
  public:

@@ -64,6 +64,12 @@ Characterization characterize(const GyroConfig& config, EngineKind engine, const
   c.predicted_phase = lock_interval_from_samples(c.error_rad);
   c.predicted_rate_rad_per_s = {c.predicted_phase.lower_rad / d.sagnac_scale_s,
                                 c.predicted_phase.upper_rad / d.sagnac_scale_s};
+  c.engine = engine;
+  c.ramp_reset = config.loop.ramp_reset;
+  c.crosstalk_model = config.crosstalk.model;
+  c.crosstalk_source = config.crosstalk.source;
+  c.taus_per_point = o.taus_per_point;
+  c.earth_rate_input_rad_per_s = d.earth_rate_input_rad_per_s;
   return c;
 }
 

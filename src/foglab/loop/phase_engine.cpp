@@ -8,6 +8,7 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/loop/drive_block.hpp"
+#include "foglab/loop/engine_kind.hpp"
 
 namespace foglab {
 namespace {
@@ -47,8 +48,8 @@ SuppressionKind suppression_kind(const GyroConfig& c) {
     case SuppressionMethod::kRandomWalkModulation: break;
   }
   throw InputError(located_message(c.source_file, c.line_of("suppression.method"), "suppression.method",
-                                   "\"random-walk-modulation\" acts on the sample engine's modulation "
-                                   "(--engine sample); the phase engine has none"));
+                                   "\"random-walk-modulation\" " +
+                                       std::string(*suppression_unsupported(EngineKind::kPhase, c.suppression.method))));
 }
 
 // zero-mean-2pi evaluates e over (-2 pi, 2 pi), whatever the architecture: the bipolar code range.

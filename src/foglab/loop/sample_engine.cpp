@@ -6,6 +6,7 @@
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/loop/engine_kind.hpp"
 #include "foglab/plant/detector_noise.hpp"
 
 namespace foglab {
@@ -50,9 +51,9 @@ void check_sample_config(const GyroConfig& c) {
   const auto& s = c.sample;
   const std::string& f = c.source_file;
   const SuppressionMethod m = c.suppression.method;
-  if (m != SuppressionMethod::kNone && m != SuppressionMethod::kRandomWalkModulation) {
+  if (const auto why = suppression_unsupported(EngineKind::kSample, m)) {
     throw InputError(located_message(f, c.line_of("suppression.method"), "suppression.method",
-                                     "\"" + std::string(enum_to_name(m)) + "\" runs on the phase engine only"));
+                                     "\"" + std::string(enum_to_name(m)) + "\" " + std::string(*why)));
   }
   if (effective_modulation(s.modulation, m) == Modulation::kFourState && s.samples_per_tau % 2 != 0) {
     throw InputError(located_message(f, c.line_of("sample.samples_per_tau"), "sample.samples_per_tau", "four-state modulation needs an even count"));

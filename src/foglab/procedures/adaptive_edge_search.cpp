@@ -254,7 +254,14 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
 
 AdaptiveSearchResult run_adaptive_search(const GyroConfig& c, const DeadbandOptions& options) {
   const DeadbandOptions o = with_defaults(c, options);
-  return o.sample_engine ? search_edges<SampleEngine>(c, o) : search_edges<PhaseEngine>(c, o);
+  check_deadband_options(c, o);
+  AdaptiveSearchResult r =
+      o.engine == EngineKind::kSample ? search_edges<SampleEngine>(c, o) : search_edges<PhaseEngine>(c, o);
+  r.engine = o.engine;
+  r.k_estimate = derive(c).tau_s / r.time_constant_s;
+  const double half = 0.5 * (r.upper_rad_per_s - r.lower_rad_per_s);
+  r.linear_sweep_gyro_time_s = std::abs(o.to_rad_per_s - o.from_rad_per_s) / (0.02 * half / r.time_constant_s);
+  return r;
 }
 
 }  // namespace foglab

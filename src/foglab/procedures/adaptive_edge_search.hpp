@@ -13,7 +13,11 @@
 // The search sees only what the gyro's firmware sees: the output rate and the reset count of each output sample.
 #pragma once
 
+#include <array>
+#include <string_view>
 #include <vector>
+
+#include "foglab/core/result_field.hpp"
 
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
@@ -26,16 +30,55 @@ struct Dwell {
   bool reset = false;
   double reset_after_s = 0.0;
   const char* purpose = "";
+
+  template <class V>
+  void visit(V& v) const {
+    v("input_deg_per_h", input_rad_per_s, {.scale = kDegPerHPerRadPerS});
+    v("duration_s", duration_s, {});
+    v("reset", reset, {});
+    v("reset_after_s", reset_after_s, {});
+    v("purpose", purpose, {});
+  }
 };
 
 struct AdaptiveSearchResult {
   double lower_rad_per_s = 0.0;
   double upper_rad_per_s = 0.0;
-  double lower_bracket_rad_per_s[2] = {0.0, 0.0};
-  double upper_bracket_rad_per_s[2] = {0.0, 0.0};
+  std::array<double, 2> lower_bracket_rad_per_s{0.0, 0.0};
+  std::array<double, 2> upper_bracket_rad_per_s{0.0, 0.0};
   double time_constant_s = 0.0;  // T = tau / k, measured
+  double k_estimate = 0.0;       // tau / T
   double gyro_time_s = 0.0;
+  // The gyro time a linear sweep over the same span needs for the same +-2 % with the model-free reading: its exit
+  // lags the edge by the plateau (tau/k) S, so S <= 2 % h k / tau.
+  double linear_sweep_gyro_time_s = 0.0;
+  EngineKind engine = EngineKind::kPhase;
   std::vector<Dwell> dwells;
+
+  template <class V>
+  void visit(V& v) const {
+    constexpr auto rate = [](std::string_view doc, bool summary) {
+      return ResultField{.doc = doc, .scale = kDegPerHPerRadPerS, .unit = "deg/h", .summary = summary, .digits = 5};
+    };
+    const std::string_view method = "injected";
+    const std::string_view strategy = "adaptive";
+    v("method", method, {.doc = "method", .summary = true});
+    v("strategy", strategy, {.doc = "strategy", .summary = true});
+    v("lower_deg_per_h", lower_rad_per_s, rate("dead band lower edge", true));
+    v("upper_deg_per_h", upper_rad_per_s, rate("dead band upper edge", true));
+    v("half_width_deg_per_h", 0.5 * (upper_rad_per_s - lower_rad_per_s), rate("half width (brackets +-2 %)", true));
+    v("center_deg_per_h", 0.5 * (upper_rad_per_s + lower_rad_per_s), rate("center", true));
+    v("half_width_source", strategy, {});
+    v("engine", engine, {.doc = "engine", .summary = true});
+    v("k_estimate", k_estimate, {.doc = "k estimate", .summary = true, .digits = 5});
+    v("gyro_time_s", gyro_time_s, {.doc = "gyro time", .unit = "s", .summary = true});
+    v("linear_sweep_gyro_time_s", linear_sweep_gyro_time_s,
+      {.doc = "a linear sweep's gyro time", .unit = "s", .summary = true});
+    v("time_constant_s", time_constant_s, {.doc = "time constant tau/k", .unit = "s", .summary = true, .digits = 4});
+    v("lower_bracket_deg_per_h", lower_bracket_rad_per_s, rate("lower edge bracket", false));
+    v("upper_bracket_deg_per_h", upper_bracket_rad_per_s, rate("upper edge bracket", false));
+    v("dwells", dwells, {});
+  }
 };
 
 AdaptiveSearchResult run_adaptive_search(const GyroConfig& config, const DeadbandOptions& options);

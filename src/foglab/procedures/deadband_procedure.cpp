@@ -209,7 +209,11 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
                "a sweep record needs input, output and resets for every block");
   DeadbandResult r;
   r.method = method;
+  r.options.method = method;
   r.record = std::move(record);
+  r.crosstalk_source = c.crosstalk.source;
+  r.lsb_rate_rad_per_s = d.lsb_rate_rad_per_s;
+  r.seed = c.noise.seed;
   r.gyro_time_s = static_cast<double>(r.record.size()) * r.record.block_s;
   if (auto band = lock_interval_rate_rad_per_s(c)) {
     r.theory_lower_rad_per_s = band->lower_rad;
@@ -236,10 +240,13 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     model.prepare_schedule(r.record, r.fit.window.first, r.fit.window.last, r.fit.window.initial_ramp_rad,
                            r.fit.params);
     r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30);
-    r.fit_model = "noise-aware";
+    r.fit_model = FitModel::kNoiseAware;
     model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);  // for the exit time's spread below
   }
   r.locked_spread_rad = model.locked_spread_rad(r.diffusion_rad2_per_s, r.fit.params.scale);
+  // The ARW the record's noise shows: sigma_phi = sqrt(2 D tau) per transit time, N = sigma_phi sqrt(tau) / K_s.
+  r.arw_estimate_deg_per_sqrt_h =
+      std::sqrt(2.0 * r.diffusion_rad2_per_s * d.tau_s) * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
   r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
@@ -251,7 +258,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     double hi_p = 0.0;
     model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
     r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
-    if (r.fit_model == "noise-aware") {
+    if (r.fit_model == FitModel::kNoiseAware) {
       // The exit from lock (and, as a stand-in of the same physics, the entry) comes at a random time with the
       // standard deviation sigma_t of the density model's first-reset time; either moves the edge the fit reads by
       // S sigma_t, and the half width and centre by S sigma_t / sqrt 2 each. The residuals of one record cannot show
@@ -270,11 +277,11 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   if (r.fit_ok) {
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
     r.upper_rad_per_s = r.fit_upper_rad_per_s;
-    r.source = "fit";
+    r.source = BandSource::kFit;
   } else {
     r.lower_rad_per_s = r.raw.lower_rad_per_s;
     r.upper_rad_per_s = r.raw.upper_rad_per_s;
-    r.source = r.raw.found ? "zero-output" : "none";
+    r.source = r.raw.found ? BandSource::kZeroOutput : BandSource::kNone;
   }
   // k: the fit's for the linear model; otherwise the linear k of the same band width in this architecture.
   if (c.crosstalk.model == CrosstalkModel::kLinear && r.fit_ok) {
@@ -287,20 +294,41 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   return r;
 }
 
-namespace {
-
-// The sweep's ends, with the true rate and the earth rate, inside the loop's unambiguous range (drive_block.hpp):
-// refused before any simulation, naming the options.
-void check_sweep_range(const GyroConfig& c, const DeadbandOptions& o) {
-  const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(derive(c).earth_rate_input_deg_per_h);
-  for (const double end : {o.from_rad_per_s, o.to_rad_per_s}) {
-    check_input_rate(end + offset, c,
-                     fmt::format("--from/--to: the sweep's end ({:.6g} deg/h with the true and the earth rate)",
-                                 rad_per_s_to_deg_per_h(end + offset)));
-  }
+double sweep_duration_s(const DeadbandOptions& o) {
+  return o.method == DeadbandMethod::kInjected ? std::abs(o.to_rad_per_s - o.from_rad_per_s) / o.sweep_rate_rad_per_s2
+                                               : o.span_deg / o.table_rate_deg_per_s;
 }
 
-}  // namespace
+void check_deadband_options(const GyroConfig& c, const DeadbandOptions& o) {
+  const DerivedQuantities d = derive(c);
+  const bool injected = o.method == DeadbandMethod::kInjected;
+  if (injected) {
+    if (!(o.sweep_rate_rad_per_s2 > 0.0) || !std::isfinite(o.sweep_rate_rad_per_s2)) {
+      throw InputError("--sweep-rate: must be positive ((deg/h)/s)");
+    }
+    if (o.from_rad_per_s == o.to_rad_per_s) throw InputError("--from and --to: must differ");
+    // The sweep's ends, with the true rate and the earth rate, inside the loop's unambiguous range (drive_block.hpp).
+    const double offset = o.true_rate_rad_per_s + d.earth_rate_input_rad_per_s;
+    for (const double end : {o.from_rad_per_s, o.to_rad_per_s}) {
+      check_input_rate(end + offset, c,
+                       fmt::format("--from/--to: the sweep's end ({:.6g} deg/h with the true and the earth rate)",
+                                   rad_per_s_to_deg_per_h(end + offset)));
+    }
+  } else if (!(o.table_rate_deg_per_s > 0.0) || !(o.span_deg > 0.0)) {
+    throw InputError("--table-rate and --span: must be positive");
+  }
+  const char* option = injected ? "--sweep-rate" : "--table-rate";
+  const double sweep_s = sweep_duration_s(o);
+  if (!(sweep_s <= 1e7)) {
+    throw InputError(fmt::format("{}: the sweep would last {:.6g} s of gyro time; at most 1e7 s", option, sweep_s));
+  }
+  // A block holds whole output samples (at least one), and the record at least 16 blocks for the fit.
+  if (o.block_s != 0.0 && (!(o.block_s >= d.output_period_s) || !(o.block_s <= sweep_s / 16.0))) {
+    throw InputError(fmt::format("--block: must lie in [{:.6g}, {:.6g}] s (one output sample to 1/16 of the {:.6g} s "
+                                 "sweep)",
+                                 d.output_period_s, sweep_s / 16.0, sweep_s));
+  }
+}
 
 DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options) {
   const DeadbandOptions o = with_defaults(c, options);
@@ -308,29 +336,22 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
   RateSourcePtr applied;
   double duration = 0.0;
   std::shared_ptr<const TurntableRate> table;
+  check_deadband_options(c, o);
   if (o.method == DeadbandMethod::kInjected) {
-    if (!(o.sweep_rate_rad_per_s2 > 0.0) || !std::isfinite(o.sweep_rate_rad_per_s2)) {
-      throw InputError("--sweep-rate: must be positive");
-    }
-    check_sweep_range(c, o);
     auto sweep = std::make_shared<SweepRate>(o.from_rad_per_s, o.to_rad_per_s, o.sweep_rate_rad_per_s2);
     duration = sweep->duration_s();
     engine_options.injected_rate = sweep;
     applied = std::make_shared<ConstantRate>(o.true_rate_rad_per_s);
   } else {
-    if (!(o.table_rate_deg_per_s > 0.0) || !(o.span_deg > 0.0)) {
-      throw InputError("--table-rate and --span: must be positive");
-    }
     table = std::make_shared<TurntableRate>(c.site.latitude_deg, 90.0 - 0.5 * o.span_deg, o.table_rate_deg_per_s,
                                             o.tilt_deg + c.mount.axis_elevation_deg);
     applied = table;
     engine_options.include_earth_rate = false;
     duration = o.span_deg / o.table_rate_deg_per_s;
   }
-  if (!(duration > 0.0) || duration > 1e7) throw InputError("the sweep must last between 0 and 1e7 s");
   SweepRecord rec;
   double gyro_time_s = 0.0;
-  if (o.sample_engine) {
+  if (o.engine == EngineKind::kSample) {
     SampleEngine engine(c, applied, {.include_earth_rate = engine_options.include_earth_rate,
                                      .injected_rate = engine_options.injected_rate});
     rec = record_sweep(engine, duration, o);
@@ -342,6 +363,8 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
   }
   DeadbandResult r = analyze_sweep(c, std::move(rec), o.method);
   r.gyro_time_s = gyro_time_s;
+  r.options = o;
+  r.options.progress = nullptr;
   if (o.method == DeadbandMethod::kTurntable && r.raw.found) {
     const double alpha_deg = 0.5 * (r.raw.end_s - r.raw.start_s) * o.table_rate_deg_per_s;
     r.eq10_half_width_rad_per_s = kEarthRate_rad_per_s * cos_deg(c.site.latitude_deg) * sin_deg(alpha_deg);

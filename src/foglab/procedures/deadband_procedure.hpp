@@ -10,67 +10,23 @@
 // The turntable also reports the paper's eq. 10 reading Omega_e cos(lat) sin(alpha), alpha = W T_zero / 2.
 #pragma once
 
-#include <functional>
-#include <optional>
-#include <string>
-
 #include "foglab/config/gyro_config.hpp"
+#include "foglab/procedures/deadband_options.hpp"
+#include "foglab/procedures/deadband_result.hpp"
 #include "foglab/procedures/sweep_record.hpp"
-#include "foglab/procedures/swept_fit.hpp"
-#include "foglab/procedures/zero_output.hpp"
 
 namespace foglab {
 
-enum class DeadbandMethod { kInjected, kTurntable };
-
-struct DeadbandOptions {
-  DeadbandMethod method = DeadbandMethod::kInjected;
-  // injected: simulated rate from -> to (rad/s) at sweep_rate (rad/s^2), over a true applied rate
-  double from_rad_per_s = 0.0;
-  double to_rad_per_s = 0.0;
-  double sweep_rate_rad_per_s2 = 0.0;
-  double true_rate_rad_per_s = 0.0;
-  // turntable
-  double table_rate_deg_per_s = 0.001;
-  double span_deg = 0.0;
-  double tilt_deg = 0.0;
-  // the sample engine instead of the phase engine
-  bool sample_engine = false;
-  // analysis blocks (0: automatic) and an optional trace of the engine's output samples
-  double block_s = 0.0;
-  std::string trace_path;
-  // Called once per analysis block of the recording with the gyro time done and the sweep's total (s); may be empty.
-  std::function<void(double done_s, double total_s)> progress;
-};
-
-struct DeadbandResult {
-  DeadbandMethod method = DeadbandMethod::kInjected;
-  // Best estimate (input rates, rad/s) and where it came from: "fit" or "zero-output".
-  double lower_rad_per_s = 0.0;
-  double upper_rad_per_s = 0.0;
-  std::string source = "fit";
-  double k_estimate = 0.0;
-  double gyro_time_s = 0.0;
-  ZeroOutputReading raw;
-  double k_plateau = 0.0;
-  SweptFit fit;
-  bool fit_ok = false;
-  double fit_lower_rad_per_s = 0.0;
-  double fit_upper_rad_per_s = 0.0;
-  double fit_half_width_sd_rad_per_s = 0.0;
-  std::optional<double> theory_lower_rad_per_s;
-  std::optional<double> theory_upper_rad_per_s;
-  double eq10_half_width_rad_per_s = 0.0;  // turntable only
-  // The ramp's diffusion constant estimated from the record's noise (0: no noise seen), and the fit model it chose.
-  double diffusion_rad2_per_s = 0.0;
-  double locked_spread_rad = 0.0;            // sqrt(D tau / k) at the fitted scale
-  double exit_time_sd_s = 0.0;               // the noise-aware model's spread of the exit time
-  std::string fit_model = "deterministic";  // or "noise-aware" (the ramp density, swept_loop_model.hpp)
-  SweepRecord record;
-};
-
 // Fills the options left at zero with defaults from the configuration (see the .cpp).
 DeadbandOptions with_defaults(const GyroConfig& config, DeadbandOptions options);
+
+// The sweep's gyro time of options with their defaults: |to - from| / sweep rate, or span / table rate.
+double sweep_duration_s(const DeadbandOptions& options);
+
+// InputError, naming the option as the CLI spells it, for options (with defaults) that cannot run: a sweep rate,
+// table rate or span that is not positive, equal ends, an end outside the loop's unambiguous range, more than 1e7 s
+// of gyro time, or blocks outside [one output sample, 1/16 of the sweep]. run_deadband checks them first.
+void check_deadband_options(const GyroConfig& config, const DeadbandOptions& options);
 
 DeadbandResult run_deadband(const GyroConfig& config, const DeadbandOptions& options);
 

@@ -69,7 +69,7 @@ std::vector<Chart> sweep_charts(const GyroConfig& config, const DeadbandResult& 
     }
   }
   std::optional<std::pair<double, double>> band;
-  if (r.source != "none") {
+  if (r.source != BandSource::kNone) {
     band = {{rad_per_s_to_deg_per_h(r.lower_rad_per_s), rad_per_s_to_deg_per_h(r.upper_rad_per_s)}};
   }
   std::optional<std::pair<double, double>> zero_time;

@@ -1,0 +1,104 @@
+#include "foglab/procedures/suppression_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "foglab/core/error.hpp"
+#include "foglab/loop/engine_kind.hpp"
+
+namespace foglab {
+namespace {
+
+// The config of one named method; false with the reason when the engine does not run it.
+bool method_config(const std::string& name, GyroConfig& c, EngineKind engine, std::string& why) {
+  if (name == "periodic-dither") {
+    c.suppression.method = SuppressionMethod::kRandomDither;
+    c.suppression.dither = DitherKind::kPeriodic;
+  } else {
+    bool found = false;
+    for (const auto& [n, m] : kSuppressionMethodNames) {
+      if (n == name) {
+        c.suppression.method = m;
+        found = true;
+      }
+    }
+    if (!found) {
+      throw InputError("--methods: unknown method \"" + name +
+                       "\" (none, random-walk-modulation, phase-jumps, zero-mean-2pi, random-dither, periodic-dither)");
+    }
+    if (c.suppression.method == SuppressionMethod::kRandomDither) c.suppression.dither = DitherKind::kRandom;
+  }
+  if (const auto reason = suppression_unsupported(engine, c.suppression.method)) {
+    why = std::string(*reason);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> suppression_methods(const SuppressionCompareOptions& o) {
+  std::vector<std::string> names = o.methods;
+  if (names.empty()) {
+    names = o.eval.engine == EngineKind::kPhase
+                ? std::vector<std::string>{"none", "phase-jumps", "zero-mean-2pi", "random-dither", "periodic-dither"}
+                : std::vector<std::string>{"none", "random-walk-modulation"};
+  }
+  if (names.front() != "none") names.insert(names.begin(), "none");
+  GyroConfig probe;
+  std::string why;
+  for (const std::string& name : names) method_config(name, probe, o.eval.engine, why);  // unknown names first
+  return names;
+}
+
+double suppression_gyro_time_s(const GyroConfig& base, const SuppressionCompareOptions& o) {
+  int measured = 0;
+  for (const std::string& name : suppression_methods(o)) {
+    GyroConfig c = base;
+    std::string why;
+    measured += method_config(name, c, o.eval.engine, why);
+  }
+  // Per measured method: the centre and every level settle and dwell (5 T each by default), then the noise record.
+  const SuppressionDesign design = suppression_design(base, o.eval.engine);
+  const SuppressionEvalOptions& e = o.eval;
+  const double levels = 1.0 + static_cast<double>(e.inner_fractions.size() + e.outer_fractions.size());
+  const double per_level_s = (e.settle_s > 0.0 ? e.settle_s : 5.0 * design.time_constant_s) +
+                             (e.dwell_s > 0.0 ? e.dwell_s : 5.0 * design.time_constant_s);
+  return measured * (levels * per_level_s + e.noise_duration_s);
+}
+
+SuppressionComparison run_suppression(const GyroConfig& base, const SuppressionCompareOptions& o) {
+  SuppressionComparison r;
+  r.gyro = base.name;
+  r.engine = o.eval.engine;
+  r.design = suppression_design(base, o.eval.engine);
+  r.seed = base.noise.seed;
+  double reference_band = 0.0;
+  double reference_adev = 0.0;
+  for (const std::string& name : suppression_methods(o)) {
+    MethodComparison m;
+    m.method = name;
+    GyroConfig c = base;
+    m.measured = method_config(name, c, o.eval.engine, m.reason);
+    if (m.measured) {
+      m.params = c.suppression;
+      m.cost = evaluate_suppression(c, o.eval);
+      r.gyro_time_s += m.cost.gyro_time_s;
+      if (name == "none") {
+        reference_band = m.cost.residual_half_width_rad_per_s;
+        reference_adev = m.cost.adev_1s_rad_per_s;
+      }
+      m.band_ratio = suppression_detail::finite(reference_band / m.cost.residual_half_width_rad_per_s);
+      const double a = m.cost.adev_1s_rad_per_s;
+      // ADEV(1 s) in rad/s equals the ARW in rad/sqrt(s): sqrt(1 s) = 1.
+      m.added_arw_rad_per_sqrt_s = std::sqrt(std::max(a * a - reference_adev * reference_adev, 0.0));
+      for (const LevelReading& l : m.cost.outer) {
+        m.scale_factor_error_max_ppm = std::max(m.scale_factor_error_max_ppm, std::abs(l.gain - 1.0) * 1e6);
+      }
+    }
+    r.methods.push_back(std::move(m));
+  }
+  return r;
+}
+
+}  // namespace foglab
