@@ -355,7 +355,7 @@ TEST(SampleEngine, NoCrosstalkReadsTheRateLikeThePhaseEngine) {
   }
 }
 
-TEST(SampleEngine, SameSeedSameOutputAndCopiesContinueIdentically) {
+TEST(SampleEngine, SeedsDetermineTheOutputAndCopiesContinueIdentically) {
   GyroConfig c = beta_gyro(1e-4, RampReset::kBipolar);
   c.noise.arw_deg_per_sqrt_h = 0.01;
   c.sample.modulation = Modulation::kRandomWalk;
@@ -375,10 +375,25 @@ TEST(SampleEngine, SameSeedSameOutputAndCopiesContinueIdentically) {
     ASSERT_EQ(sa.rate_rad_per_s, sc.rate_rad_per_s);
     ASSERT_EQ(sa.ramp_phase_rad, sc.ramp_phase_rad);
   }
-  c.noise.seed = 2;
-  SampleEngine d(c, src);
-  SampleEngine f(GyroConfig(c), src);
-  EXPECT_EQ(d.next_output().rate_rad_per_s, f.next_output().rate_rad_per_s);
+  // One seed twice: bit-identical. Two seeds: different detector noise and random-walk modulation streams, so every
+  // output differs (the rate register keeps 48-bit fractions of the noise: equal sums by chance have probability
+  // of the order of 2^-30 per sample).
+  c.noise.seed = 1;
+  GyroConfig other = c;
+  other.noise.seed = 2;
+  SampleEngine d(other, src);
+  SampleEngine f(GyroConfig(other), src);
+  SampleEngine g(c, src);
+  int differing = 0;
+  for (int i = 0; i < 20; ++i) {
+    const OutputSample sd = d.next_output();
+    const OutputSample sf = f.next_output();
+    const OutputSample sg = g.next_output();
+    ASSERT_EQ(sd.rate_rad_per_s, sf.rate_rad_per_s) << i;
+    ASSERT_EQ(sd.ramp_phase_rad, sf.ramp_phase_rad) << i;
+    differing += sd.rate_rad_per_s != sg.rate_rad_per_s;
+  }
+  EXPECT_EQ(differing, 20);
 }
 
 TEST(SampleEngine, RejectsInconsistentSampleParameters) {
