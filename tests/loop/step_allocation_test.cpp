@@ -69,8 +69,8 @@ TEST(StepAllocation, TheCounterCountsInsideItsScopeOnly) {
   EXPECT_EQ(none.news, 0);
 }
 
-// 60 output periods of 0.01 s after one period of warm-up: about 5e4 transit times per period on the paper's coil
-// and 2048-step blocks, so every run crosses blocks, output periods and (outside lock) resets.
+// 60 output periods of 0.01 s (929 transit times each on the paper's coil) after one of warm-up: 56000 transit
+// times, so every run crosses engine blocks (2048 transit times), output periods and, outside lock, resets.
 constexpr int kWarmUpOutputs = 1;
 constexpr int kCountedOutputs = 60;
 
