@@ -92,8 +92,10 @@ struct PhaseCase {
 std::vector<PhaseCase> phase_cases() {
   const double band = kTwoPi * 1e-4 / derive(test::paper_gyro()).sagnac_scale_s;  // bipolar edge at k = 1e-4
   const RateSourcePtr outside = std::make_shared<ConstantRate>(3.0 * band);
-  // A sweep through the band: affine blocks inside the ramp, one sampled block across its corner.
-  const RateSourcePtr sweep = std::make_shared<SweepRate>(-2.0 * band, 2.0 * band, 4.0 * band / 0.3);
+  // A sweep through the band, over 0.5 s: affine blocks inside the ramp, one sampled block across its corner. (Its
+  // 1.8e-4 rad/s^2 stays below the 6e-4 rad/s^2 where the engine's affine drive overflows: phase_engine_test.cpp,
+  // AffineAndSampledSourcesAgree.)
+  const RateSourcePtr sweep = std::make_shared<SweepRate>(-0.25 * band, 0.25 * band, band);
   // Not affine: the engine samples it into its per-step buffer.
   const RateSourcePtr buffered =
       std::make_shared<FunctionRate>([band](double t) { return band * (1.5 + std::sin(50.0 * t)); });
@@ -179,7 +181,7 @@ TEST(StepAllocation, BoardEngineStepLoopAllocatesNothing) {
     BoardConfig d = b;
     d.source = source;
     for (auto& a : d.axes) a.crosstalk.source = source;
-    const auto sweep = std::make_shared<SweepRate>(-2.0 * band, 2.0 * band, 4.0 * band / 0.3);
+    const auto sweep = std::make_shared<SweepRate>(-0.25 * band, 0.25 * band, band);
     BoardEngine e(d, rates, {.include_earth_rate = false, .injection = BoardInjection{0, 1, sweep}});
     e.next_output(0);
     const Counts n = count_allocations([&] {
