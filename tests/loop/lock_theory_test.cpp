@@ -138,6 +138,13 @@ TEST(LockTheory, LinearBandIsTheRangeOfKRForEachArchitecture) {
   }
   // No crosstalk: never locks.
   EXPECT_FALSE(lock_interval_phase(test::paper_gyro()).has_value());
+  // The paper's gyro (PHYSICS.md section 5): bipolar, k = 1.6e-7 gives the +-0.0583 deg/h band of its turntable test,
+  // to the 3% that k's two digits carry.
+  const auto paper = lock_interval_rate_rad_per_s(test::linear_gyro(1.6e-7, RampReset::kBipolar, 15));
+  ASSERT_TRUE(paper.has_value());
+  const double deg_per_h = 3600.0 * 180.0 / kPi;
+  EXPECT_NEAR(paper->upper_rad * deg_per_h / 0.0583, 1.0, 0.05 / 1.6);
+  EXPECT_NEAR(paper->lower_rad * deg_per_h / -0.0583, 1.0, 0.05 / 1.6);
 }
 
 // Points in units of the band: phi = centre + f * half width, |f| > 1 outside.
