@@ -71,9 +71,12 @@ void expect_reading(const Synthetic& s, const ZeroOutputReading& z) {
   const double m = std::floor(0.5 * (t_hi - t_lo) / s.block_s);
   const double se = 1.2533 * s.sigma_rad_per_s / std::sqrt(m);
   EXPECT_NEAR(z.plateau_rad_per_s, s.plateau(), 5.0 * se);
-  const double tau = 1e-5;  // any tau: k = tau dOmega/dt / P
+  // k = tau (dOmega/dt) / P for any tau: a relative error delta of P makes 1 / (1 + delta) - 1 of k, at most
+  // 1.1 delta for |delta| below 9% (5 se / |P| is at most 8.2% here).
+  const double tau = 1e-5;
   const double k = tau / s.tau_over_k_s;
-  EXPECT_NEAR(k_from_plateau(z, tau) / k, 1.0, 5.0 * se / std::abs(s.plateau()) * 1.1);
+  ASSERT_LT(5.0 * se / std::abs(s.plateau()), 0.09);
+  EXPECT_NEAR(k_from_plateau(z, tau) / k, 1.0, 1.1 * 5.0 * se / std::abs(s.plateau()));
   // sigma from the median |difference| of n - 1 neighbours: the MAD's relative standard error is 1.17 / sqrt(n) for
   // independent samples; neighbouring differences share a sample, so count half of them as independent. The
   // input's own step |dOmega/dt| b per block (at most sigma / 8 here) biases it by under 1%.
