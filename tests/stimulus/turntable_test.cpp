@@ -99,7 +99,7 @@ TEST(Turntable, TiltAddsTheVerticalEarthRateOfTheTiltedAxis) {
 // az(t) = az0 + W t measured from north toward east the table turns clockwise seen from above, its rate vector points
 // down, and the axis sees - W sin(beta) (the sign of the earth term, (w_e + w_t) . a, fixes the sense). Enable when
 // the sign is settled in src/foglab/stimulus/turntable.hpp.
-TEST(Turntable, DISABLED_TiltSeesTheTableRateAboutTheDownwardVertical) {
+TEST(Turntable, TiltSeesTheTableRateAboutTheDownwardVertical) {
   for (double el : {0.1, 1.0, -0.5}) {
     for (double w : {0.001, -0.01}) {
       const double lat = 39.98;

@@ -1,8 +1,9 @@
 // A turntable turning about the local vertical at rate W from azimuth az0, carrying a gyro whose sensitive axis is
 // tilted by beta above the horizon (PHYSICS.md section 5, "Paper's experiment"). The axis azimuth is
 // az(t) = az0 + W t, so the inertial rate about the axis is
-//   Omega(t) = Omega_e (cos(lat) cos(beta) cos(az(t)) + sin(lat) sin(beta)) + W sin(beta)
-// (earth rate projected on the axis, plus the table's own rate seen through the tilt). Sweeping the axis through
+//   Omega(t) = Omega_e (cos(lat) cos(beta) cos(az(t)) + sin(lat) sin(beta)) - W sin(beta)
+// (earth rate projected on the axis, plus the table's own rate seen through the tilt: the azimuth grows from north
+// toward east, clockwise seen from above, so the table's rate vector points down and an axis tilted up sees -W). Sweeping the axis through
 // east (az = 90 deg) the input crosses zero at d Omega / dt = -Omega_e cos(lat) cos(beta) W (rad): the paper's
 // 0.001 deg/s table at 39.98 deg sweeps 2.0e-4 (deg/h)/s. The engine runs it with include_earth_rate = false.
 #pragma once
@@ -22,7 +23,7 @@ class TurntableRate final : public RateSource {
         tilt_deg_(tilt_deg) {}
 
   double at(double t_s) const {
-    return earth_rate_input_rad_per_s(latitude_deg_, az0_deg_ + w_deg_per_s_ * t_s, tilt_deg_) +
+    return earth_rate_input_rad_per_s(latitude_deg_, az0_deg_ + w_deg_per_s_ * t_s, tilt_deg_) -
            w_deg_per_s_ * kRadPerDeg * sin_deg(tilt_deg_);
   }
   void sample(double t0, double dt, std::span<double> out) const override {
