@@ -20,7 +20,7 @@ foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/noise_te
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/ramp_density.cpp procedures/swept_fit.cpp
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
-                 procedures/board_procedure.cpp procedures/suppression_evaluation.cpp
+                 procedures/board_procedure.cpp procedures/suppression_evaluation.cpp procedures/log_analysis.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # report: the HTML reports. uPlot's JS and CSS (node_modules, installed by `make deps` with npm ci) and the page's own
 # renderer are embedded into a generated .cpp, so the binary needs no file at run time.
@@ -45,7 +45,7 @@ foglab_add_layer(report SOURCES report/envelope_decimator.cpp report/report_page
                  DEPS foglab::procedures foglab::analysis foglab::io nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(foglab_report PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
-                 cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp cli/board_command.cpp
+                 cli/log_options.cpp cli/sweep_log_reader.cpp cli/allan_command.cpp cli/analyze_command.cpp cli/board_command.cpp
                  cli/suppression_command.cpp cli/progress.cpp cli/report_options.cpp cli/parse_entry.cpp
                  cli/option_checks.cpp cli/run_time_estimate.cpp
                  DEPS foglab::loop foglab::io foglab::analysis foglab::procedures foglab::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

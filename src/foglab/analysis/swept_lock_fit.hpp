@@ -32,14 +32,23 @@
 // residual variance per degree of freedom.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <utility>
 #include <vector>
+
+#include "foglab/core/enum_names.hpp"
 
 namespace foglab {
 
 enum class LockArchitecture { kBipolar, kCentered, kWrap };
+inline constexpr std::array kLockArchitectureNames{
+    std::pair{std::string_view("wrap"), LockArchitecture::kWrap},
+    std::pair{std::string_view("centered"), LockArchitecture::kCentered},
+    std::pair{std::string_view("bipolar"), LockArchitecture::kBipolar}};
+constexpr EnumNames<LockArchitecture> enum_names(LockArchitecture) { return kLockArchitectureNames; }
 
 // The fit evaluates the model at most kStepsPerSample integration steps per sample of its window (a lock's entry
 // and exit need a few; a record with many resets per sample is no sweep through a band); a single evaluation of a

@@ -104,4 +104,31 @@ std::vector<Chart> log_sweep_charts(const LogSweep& s) {
   return charts;
 }
 
+std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult& r, const GyroConfig* gyro) {
+  const std::vector<double> time_s = log.time_s;
+  const std::vector<double> applied = to_deg_per_h(log.applied_rad_per_s);
+  const std::vector<double> output = to_deg_per_h(log.output_rad_per_s);
+  std::vector<Block> blocks = r.blocks;
+  for (Block& b : blocks) {
+    for (double* x : {&b.applied, &b.applied_min, &b.applied_max, &b.output, &b.output_se}) {
+      *x = rad_per_s_to_deg_per_h(*x);
+    }
+  }
+  LogSweep sweep{time_s, applied, output, blocks, std::nullopt, std::nullopt, {}};
+  if (r.lower_rad_per_s && r.upper_rad_per_s) {
+    sweep.band_deg_per_h = {{rad_per_s_to_deg_per_h(*r.lower_rad_per_s), rad_per_s_to_deg_per_h(*r.upper_rad_per_s)}};
+  }
+  sweep.model_deg_per_h = to_deg_per_h(log_fit_model_curve(log, r));
+  if (r.zero_output_interval) sweep.zero_output_time_s = {{r.zero_output_interval->start_s, r.zero_output_interval->end_s}};
+  std::vector<Chart> charts = log_sweep_charts(sweep);
+  if (r.gyro_model && gyro) {
+    for (Chart& c : sweep_charts(*gyro, *r.gyro_model)) {
+      c.id = "gyro-model-" + c.id;
+      c.title = "Gyro-model fit on the log's block means: " + c.title;
+      charts.push_back(std::move(c));
+    }
+  }
+  return charts;
+}
+
 }  // namespace foglab

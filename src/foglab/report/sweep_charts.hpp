@@ -2,7 +2,9 @@
 // the zero-output interval shaded, and the output against the applied rate with the dead band shaded and the line
 // output = input; the fitted model (the swept-loop model over its fit window) overlaid on both.
 //  - sweep_charts(): from a dead-band procedure's record of block means (deadband, analyze --gyro);
-//  - log_sweep_charts(): from a log's samples (decimated with min/max envelopes) and block averages (analyze).
+//  - log_sweep_charts(): from a log's samples (decimated with min/max envelopes) and block averages (analyze);
+//  - log_analysis_charts(): analyze's charts from its result: log_sweep_charts() with the reported band and the
+//    log-only fit's model, then, for the gyro-model fit, sweep_charts() on the log's block means.
 #pragma once
 
 #include <optional>
@@ -12,6 +14,7 @@
 #include "foglab/analysis/block_average.hpp"
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
+#include "foglab/procedures/log_analysis.hpp"
 #include "foglab/report/report_page.hpp"
 
 namespace foglab {
@@ -27,5 +30,8 @@ struct LogSweep {
 };
 
 std::vector<Chart> log_sweep_charts(const LogSweep& sweep);
+
+// gyro: the configuration the result was computed with (nullptr: none).
+std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult& result, const GyroConfig* gyro);
 
 }  // namespace foglab

@@ -34,6 +34,7 @@ class PiecewiseLinearRate final : public RateSource {
   PiecewiseLinearRate(std::vector<double> time_s, std::vector<double> rate_rad_per_s);
   void sample(double t0, double dt, std::span<double> out) const override;
   double at(double t_s) const;
+  double start_s() const { return time_s_.front(); }
   double duration_s() const { return time_s_.back(); }
 
  private:
