@@ -239,17 +239,17 @@ std::vector<double> swept_lock_model(const SweptLockParams& p, LockArchitecture 
   return out;
 }
 
-SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a, std::span<const double> y,
-                            LockArchitecture arch, const SweptLockParams& guess, const SweepStart& start,
-                            std::size_t end, std::size_t block) {
-  FOGLAB_CHECK(t.size() == a.size() && a.size() == y.size(), "columns of equal length");
-  FOGLAB_CHECK(start.first_sample + 10 <= end && end <= y.size(), "fit needs 10 samples");
-  FOGLAB_CHECK(block >= 1, "block >= 1");
-  // Far blocks: outside the window, whole blocks only.
-  struct Far {
-    double applied, output, duration;
-  };
-  std::vector<Far> far;
+namespace {
+
+// A block mean outside the fit's sample window, compared with the steady state of its mean input.
+struct FarBlock {
+  double applied, output, duration;
+};
+
+// Far blocks: outside the window [start.first_sample - 1, end), whole blocks only.
+std::vector<FarBlock> far_blocks(std::span<const double> t, std::span<const double> a, std::span<const double> y,
+                                 const SweepStart& start, std::size_t end, std::size_t block) {
+  std::vector<FarBlock> far;
   auto add_blocks = [&](std::size_t from, std::size_t to) {
     for (std::size_t b = from; b + block <= to; b += block) {
       double sa = 0.0, sy = 0.0;
@@ -263,28 +263,29 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
   };
   add_blocks(0, start.first_sample > 0 ? start.first_sample - 1 : 0);
   add_blocks(end, y.size());
-  FOGLAB_CHECK(guess.span > 0.0 && guess.time_constant_s > 0.0, "positive guesses");
-  SweptLockParams first = guess;
+  return far;
+}
+
+// The fit's cost and its state between stages: the window's first n samples, their unit (the window's residual
+// rms, once known), the far blocks and their weight.
+struct SweptLockProblem {
+  std::span<const double> t, a, y;
+  LockArchitecture arch;
+  SweepStart start;
+  std::size_t block = 1;
+  std::vector<FarBlock> far;
   Coordinates coords;
-  if (start.after_reset) {
-    coords.lo = left_edge(t, start.first_sample - 1);
-    coords.hi = left_edge(t, start.first_sample);
-  }
-  first.start_time_s = 0.5 * (coords.lo + coords.hi);
-  auto unpack = [&](const Vec& v) { return coords.unpack(v); };
-  auto pack = [&](const SweptLockParams& p) { return coords.pack(p); };
-  const std::size_t i0 = start.first_sample;
-  const auto total = static_cast<Eigen::Index>(end - i0);
-  Eigen::Index n = std::min<Eigen::Index>(total, std::max<Eigen::Index>(10, total / 8));
-  double sample_sigma = 1.0;  // the window's residual rms, once known: the unit of every residual
+  Eigen::Index n = 0;
+  double sample_sigma = 1.0;
   bool use_far = false;
   std::size_t far_used = 0;
-  double window_eps = guess.scale_error;
-  double far_sigma = 0.0;  // once known: the far blocks' residual rms
+  double window_eps = 0.0;
+  double far_sigma = 0.0;
+
   // The cost, +inf where the parameters leave the model's domain (h or T not positive and finite) or the model
   // needs more than kStepsPerSample integration steps per sample (many resets per sample: not a lock's entry).
-  auto residuals = [&](const Vec& v, Eigen::VectorXd& res) {
-    const SweptLockParams p = unpack(v);
+  double residuals(const Vec& v, Eigen::VectorXd& res) {
+    const SweptLockParams p = coords.unpack(v);
     const auto nf = static_cast<Eigen::Index>(use_far ? far.size() : 0);
     res.setZero(n + nf);
     const double inf = std::numeric_limits<double>::infinity();
@@ -292,6 +293,7 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
         !std::isfinite(p.time_constant_s)) {
       return inf;
     }
+    const std::size_t i0 = start.first_sample;
     const std::size_t m_end = std::min(t.size(), i0 + static_cast<std::size_t>(n) + 1);
     const auto m = swept_lock_model(p, arch, t.first(m_end), a.first(m_end), start,
                                     kStepsPerSample * static_cast<long>(m_end - i0) + 4096);
@@ -303,7 +305,7 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
     }
     far_used = 0;
     for (Eigen::Index k = 0; k < nf; ++k) {
-      const Far& f = far[static_cast<std::size_t>(k)];
+      const FarBlock& f = far[static_cast<std::size_t>(k)];
       const auto ss = steady_state(f.applied + p.bias, p.span, p.time_constant_s, arch);
       if (!ss || ss->period_s * 10.0 > f.duration) continue;
       const double sigma = far_sigma > 0.0 ? far_sigma
@@ -314,26 +316,29 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
     }
     const double cost = res.squaredNorm();
     return std::isfinite(cost) ? cost : inf;
-  };
-  Vec v = pack(first);
-  Eigen::VectorXd res;
-  double cost = residuals(v, res);
-  SweptLockFit fit;
-  fit.start = start;
-  fit.end = end;
-  if (!std::isfinite(cost)) {
-    fit.failed = true;
-    return fit;
   }
-  const std::array<double, kParams> steps{1e-4 * guess.span, 1e-6, 1e-5, 1e-5, 1e-3};
-  Eigen::MatrixXd jac;
-  double lambda = 1e-3;
-  // Continuation: the sawtooth after the exit is a long oscillation whose phase the parameters move, so the cost
-  // has many minima far from the lock. Fit the first eighth of the samples (entry and lock), then double the window.
-  int far_passes = 0;
-  for (;;) {
-  window_eps = v(1);
-  cost = residuals(v, res);
+
+  // The far blocks' residual rms at v (the second far pass weights them by it).
+  double far_rms(const Vec& v) const {
+    double sum = 0.0;
+    const SweptLockParams p = coords.unpack(v);
+    for (const FarBlock& f : far) {
+      const auto ss = steady_state(f.applied + p.bias, p.span, p.time_constant_s, arch);
+      if (!ss || ss->period_s * 10.0 > f.duration) continue;
+      const double d = f.output - (1.0 + p.scale_error) * ss->output;
+      sum += d * d;
+    }
+    return std::sqrt(sum / static_cast<double>(far_used));
+  }
+};
+
+// One stage of Levenberg-Marquardt on the problem's current window (central differences in the fit's
+// coordinates, Marquardt's diagonal scaling). Returns false when the model's domain or its step budget ends within
+// a difference step (the fit fails).
+bool lm_stage(SweptLockProblem& pb, const std::array<double, kParams>& steps, Vec& v, double& cost,
+              Eigen::MatrixXd& jac, double& lambda, SweptLockFit& fit) {
+  Eigen::VectorXd res;
+  cost = pb.residuals(v, res);
   jac.resize(res.size(), kParams);
   fit.converged = false;
   for (int iter = 0; iter < 60; ++iter) {
@@ -343,26 +348,22 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
       vp(j) += steps[static_cast<std::size_t>(j)];
       vm(j) -= steps[static_cast<std::size_t>(j)];
       Eigen::VectorXd rp, rm;
-      if (!std::isfinite(residuals(vp, rp)) || !std::isfinite(residuals(vm, rm))) {
-        fit.failed = true;  // the model's domain or its step budget ends within a difference step
-        return fit;
-      }
+      if (!std::isfinite(pb.residuals(vp, rp)) || !std::isfinite(pb.residuals(vm, rm))) return false;
       jac.col(j) = -(rp - rm) / (2.0 * steps[static_cast<std::size_t>(j)]);  // d model / d v
     }
     // eps is measured by the far blocks only: in the window it would absorb the sawtooth's phase error after the
     // exit (the window's rows of d/d eps are dropped; the window's residuals still use the current eps).
-    jac.col(1).head(n).setZero();
-    if (!start.after_reset) jac.col(4).setZero();
+    jac.col(1).head(pb.n).setZero();
+    if (!pb.start.after_reset) jac.col(4).setZero();
     const Mat jtj = jac.transpose() * jac;
     const Vec jtr = jac.transpose() * res;
     bool accepted = false;
     for (int tries = 0; tries < 12; ++tries) {
       Mat damped = jtj;
       for (int j = 0; j < kParams; ++j) damped(j, j) = damped(j, j) > 0.0 ? damped(j, j) * (1.0 + lambda) : 1.0;
-      const Vec delta = damped.ldlt().solve(jtr);
-      const Vec trial = v + delta;
+      const Vec trial = v + damped.ldlt().solve(jtr);
       Eigen::VectorXd rt;
-      const double ct = residuals(trial, rt);
+      const double ct = pb.residuals(trial, rt);
       if (std::isfinite(ct) && ct < cost) {
         const double gain = cost - ct;
         v = trial;
@@ -377,77 +378,103 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
     }
     if (!accepted) {
       fit.converged = true;  // no downhill step left: a minimum
-      break;
+      return true;
     }
-    if (fit.converged) break;
+    if (fit.converged) return true;
   }
-  if (n == total && use_far) {
-    // Second far pass: weight the far blocks by their own scatter instead of the partial-period bound.
-    if (far_passes++ > 0 || far_used < 3) break;
-    double sum = 0.0;
-    const SweptLockParams p = unpack(v);
-    for (const Far& f : far) {
-      const auto ss = steady_state(f.applied + p.bias, p.span, p.time_constant_s, arch);
-      if (!ss || ss->period_s * 10.0 > f.duration) continue;
-      const double d = f.output - (1.0 + p.scale_error) * ss->output;
-      sum += d * d;
-    }
-    far_sigma = std::max(std::sqrt(sum / static_cast<double>(far_used)), 1e-12 * guess.span);
-    continue;
-  }
-  if (n == total) {
-    // The window alone is fitted: its residual rms is the sample noise (model error included); add the far blocks.
-    sample_sigma = std::max(std::sqrt(cost / static_cast<double>(n)) * sample_sigma, 1e-12 * guess.span);
-    use_far = true;
-  }
-  n = std::min(total, 2 * n);
-  }
-  fit.samples_fitted = static_cast<std::size_t>(n);
-  fit.end = end;
-  fit.far_blocks = far_used;
+  return true;
+}
 
-  fit.value = unpack(v);
-  const double points = static_cast<double>(n) + static_cast<double>(far_used);
-  const double dof = points - kParams;
-  const double s2 = dof > 0.0 ? cost / dof : 0.0;
-  {
-    Eigen::VectorXd r;
-    use_far = false;
-    fit.residual_rms = std::sqrt(residuals(v, r) / static_cast<double>(n)) * sample_sigma;
-    use_far = true;
-  }
+// The covariance (J^T J)^-1 s^2 back in (bias, eps, h, T, t_r), and the band's edges with their sigmas. The inverse
+// is taken of the correlation form D J^T J D (D = diag(J^T J)^-1/2), so that what the pseudo-inverse drops as
+// singular does not depend on the units of the log.
+void set_uncertainties(SweptLockFit& fit, const Eigen::MatrixXd& jac, double s2, const Vec& v, const Coordinates& coords,
+                       LockArchitecture arch) {
   const Mat jtj = jac.transpose() * jac;
-  const Mat cov = jtj.completeOrthogonalDecomposition().pseudoInverse() * s2;
+  Vec scale;
+  for (int j = 0; j < kParams; ++j) scale(j) = jtj(j, j) > 0.0 ? 1.0 / std::sqrt(jtj(j, j)) : 1.0;
+  const Mat corr = scale.asDiagonal() * jtj * scale.asDiagonal();
+  const Mat cov = scale.asDiagonal() * corr.completeOrthogonalDecomposition().pseudoInverse() * scale.asDiagonal() * s2;
   // Back to (bias, eps, h, T, u0): d h = h d log h, d T = T d log T.
-  Eigen::Matrix<double, kParams, 1> d;
+  Vec d;
   d << 1.0, 1.0, fit.value.span, fit.value.time_constant_s, coords.dt_dtheta(v);
   const Mat c = d.asDiagonal() * cov * d.asDiagonal();
   fit.sigma = {std::sqrt(c(0, 0)), std::sqrt(c(1, 1)), std::sqrt(c(2, 2)), std::sqrt(c(3, 3)), std::sqrt(c(4, 4))};
   const auto [lo, hi] = static_band(fit.value, arch);
   fit.lower = lo;
   fit.upper = hi;
-  // lower/upper = (-1 or +1 or 0) * f h - bias, f = 1 (bipolar, wrap lower), 1/2 (centered).
-  auto band_sigma = [&](double fh) { return std::sqrt(std::max(0.0, fh * fh * c(2, 2) + c(0, 0) - 2.0 * fh * c(0, 2))); };
-  switch (arch) {
-    case LockArchitecture::kBipolar:
-      fit.lower_sigma = std::sqrt(std::max(0.0, c(2, 2) + c(0, 0) + 2.0 * c(0, 2)));
-      fit.upper_sigma = band_sigma(1.0);
-      fit.half_width = fit.value.span;
-      fit.half_width_sigma = fit.sigma.span;
-      break;
-    case LockArchitecture::kCentered:
-      fit.lower_sigma = std::sqrt(std::max(0.0, 0.25 * c(2, 2) + c(0, 0) + c(0, 2)));
-      fit.upper_sigma = band_sigma(0.5);
-      fit.half_width = 0.5 * fit.value.span;
-      fit.half_width_sigma = 0.5 * fit.sigma.span;
-      break;
-    case LockArchitecture::kWrap:
-      fit.lower_sigma = std::sqrt(std::max(0.0, c(2, 2) + c(0, 0) + 2.0 * c(0, 2)));
-      fit.upper_sigma = fit.sigma.bias;
-      fit.half_width = 0.5 * fit.value.span;
-      fit.half_width_sigma = 0.5 * fit.sigma.span;
-      break;
+  // An edge at f h - bias (f = -1 .. 1 per architecture): variance f^2 var h + var bias - 2 f cov(h, bias).
+  auto edge_sigma = [&](double f) { return std::sqrt(std::max(0.0, f * f * c(2, 2) + c(0, 0) - 2.0 * f * c(0, 2))); };
+  const double half = arch == LockArchitecture::kBipolar ? 1.0 : 0.5;  // half width / h
+  const double f_lower = arch == LockArchitecture::kCentered ? -0.5 : -1.0;
+  const double f_upper = arch == LockArchitecture::kBipolar ? 1.0 : arch == LockArchitecture::kCentered ? 0.5 : 0.0;
+  fit.lower_sigma = edge_sigma(f_lower);
+  fit.upper_sigma = edge_sigma(f_upper);
+  fit.half_width = half * fit.value.span;
+  fit.half_width_sigma = half * fit.sigma.span;
+}
+
+}  // namespace
+
+SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a, std::span<const double> y,
+                            LockArchitecture arch, const SweptLockParams& guess, const SweepStart& start,
+                            std::size_t end, std::size_t block) {
+  FOGLAB_CHECK(t.size() == a.size() && a.size() == y.size(), "columns of equal length");
+  FOGLAB_CHECK(start.first_sample + 10 <= end && end <= y.size(), "fit needs 10 samples");
+  FOGLAB_CHECK(block >= 1, "block >= 1");
+  FOGLAB_CHECK(guess.span > 0.0 && guess.time_constant_s > 0.0, "positive guesses");
+  SweptLockProblem pb{t, a, y, arch, start, block, far_blocks(t, a, y, start, end, block), {}};
+  if (start.after_reset) {
+    pb.coords.lo = left_edge(t, start.first_sample - 1);
+    pb.coords.hi = left_edge(t, start.first_sample);
   }
+  SweptLockParams first = guess;
+  first.start_time_s = 0.5 * (pb.coords.lo + pb.coords.hi);
+  const auto total = static_cast<Eigen::Index>(end - start.first_sample);
+  pb.n = std::min<Eigen::Index>(total, std::max<Eigen::Index>(10, total / 8));
+  pb.window_eps = guess.scale_error;
+  Vec v = pb.coords.pack(first);
+  Eigen::VectorXd res;
+  double cost = pb.residuals(v, res);
+  SweptLockFit fit;
+  fit.start = start;
+  fit.end = end;
+  if (!std::isfinite(cost)) {
+    fit.failed = true;
+    return fit;
+  }
+  const std::array<double, kParams> steps{1e-4 * guess.span, 1e-6, 1e-5, 1e-5, 1e-3};
+  Eigen::MatrixXd jac;
+  double lambda = 1e-3;
+  // Continuation: the sawtooth after the exit is a long oscillation whose phase the parameters move, so the cost
+  // has many minima far from the lock. Fit the first eighth of the samples (entry and lock), then double the window.
+  for (int far_passes = 0;;) {
+    pb.window_eps = v(1);
+    if (!lm_stage(pb, steps, v, cost, jac, lambda, fit)) {
+      fit.failed = true;
+      return fit;
+    }
+    if (pb.n == total && pb.use_far) {
+      // Second far pass: weight the far blocks by their own scatter instead of the partial-period bound.
+      if (far_passes++ > 0 || pb.far_used < 3) break;
+      pb.far_sigma = std::max(pb.far_rms(v), 1e-12 * guess.span);
+      continue;
+    }
+    if (pb.n == total) {
+      // The window alone is fitted: its residual rms is the sample noise (model error included); add the far blocks.
+      pb.sample_sigma = std::max(std::sqrt(cost / static_cast<double>(pb.n)) * pb.sample_sigma, 1e-12 * guess.span);
+      pb.use_far = true;
+    }
+    pb.n = std::min(total, 2 * pb.n);
+  }
+  fit.samples_fitted = static_cast<std::size_t>(pb.n);
+  fit.far_blocks = pb.far_used;
+  fit.value = pb.coords.unpack(v);
+  const double dof = static_cast<double>(pb.n) + static_cast<double>(pb.far_used) - kParams;
+  const double s2 = dof > 0.0 ? cost / dof : 0.0;
+  pb.use_far = false;
+  fit.residual_rms = std::sqrt(pb.residuals(v, res) / static_cast<double>(pb.n)) * pb.sample_sigma;
+  set_uncertainties(fit, jac, s2, v, pb.coords, arch);
   return fit;
 }
 
