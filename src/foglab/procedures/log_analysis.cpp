@@ -11,6 +11,7 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/plant/crosstalk.hpp"
+#include "foglab/procedures/zero_output.hpp"
 
 namespace foglab {
 namespace {
@@ -49,29 +50,37 @@ void check_log(const SweepLog& log, const AnalyzeOptions& o) {
   }
 }
 
-// With a phase-domain crosstalk model: the dead-band procedures' own analysis on block means of the log. The
-// procedures' reading bounds the lock by the ramp's resets: a log without a `resets` column takes the log-only fit.
-std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, const SweepLog& s) {
-  if (!has_phase_crosstalk(config.crosstalk) || s.size() < 64 || s.resets.size() != s.size()) return std::nullopt;
+// The log as the dead-band procedures record a sweep: block means of about 3000 blocks (procedures/sweep_record.hpp),
+// with the resets per block when the log counts them. A `deadband --out` trace gives back deadband's own record.
+SweepRecord record_of(const SweepLog& s) {
   const std::size_t m = std::max<std::size_t>(1, s.size() / 3000);
   SweepRecord rec;
   const double dt = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
   rec.block_s = dt * static_cast<double>(m);
+  const bool resets = s.resets.size() == s.size();
   for (std::size_t b = 0; b + m <= s.size(); b += m) {
     double t = 0.0, in = 0.0, out = 0.0;
-    std::int64_t resets = 0;
+    std::int64_t count = 0;
     for (std::size_t i = b; i < b + m; ++i) {
       t += s.time_s[i];
       in += s.applied_rad_per_s[i];
       out += s.output_rad_per_s[i];
-      resets += s.resets[i];
+      if (resets) count += s.resets[i];
     }
     rec.time_s.push_back(t / static_cast<double>(m));
     rec.input_rad_per_s.push_back(in / static_cast<double>(m));
     rec.output_rad_per_s.push_back(out / static_cast<double>(m));
-    rec.resets.push_back(resets);
+    if (resets) rec.resets.push_back(count);
   }
-  DeadbandResult r = analyze_sweep(config, std::move(rec), DeadbandMethod::kInjected);
+  return rec;
+}
+
+// With a phase-domain crosstalk model: the dead-band procedures' own analysis on the record. The procedures'
+// reading bounds the lock by the ramp's resets: a log without a `resets` column takes the log-only fit.
+std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, const SweepLog& s,
+                                                  const SweepRecord& record) {
+  if (!has_phase_crosstalk(config.crosstalk) || s.size() < 64 || s.resets.size() != s.size()) return std::nullopt;
+  DeadbandResult r = analyze_sweep(config, record, DeadbandMethod::kInjected);
   if (!r.fit_ok) return std::nullopt;
   return r;
 }
@@ -203,19 +212,26 @@ void fill_from_fit(AnalyzeResult& r, const SweptLockFit& f, const DerivedQuantit
   r.log_fit = f;
 }
 
-ZeroOutputResult zero_output_result(const ZeroOutputInterval& zone, std::span<const Block> blocks, double z,
-                                    const DerivedQuantities* gyro) {
+// The zero-output reading of the record (procedures/zero_output.hpp), the one `deadband` reports for the same record.
+// Its plateau is the median of the run's central half: standard error sqrt(pi / 2) sigma_block / sqrt(blocks).
+std::optional<ZeroOutputResult> zero_output_result(const SweepRecord& record, double z, const DerivedQuantities* gyro) {
+  const ZeroOutputReading reading = read_zero_output(record);
+  if (!reading.found) return std::nullopt;
   ZeroOutputResult out;
-  out.lower_rad_per_s = zone.lower;
-  out.upper_rad_per_s = zone.upper;
-  out.plateau_rad_per_s = zone.plateau;
-  out.plateau_se_rad_per_s = zone.plateau_se;
-  out.sweep_rate_rad_per_s2 = zone.sweep_rate_per_s;
-  out.blocks = zone.blocks;
+  out.lower_rad_per_s = reading.lower_rad_per_s;
+  out.upper_rad_per_s = reading.upper_rad_per_s;
+  out.plateau_rad_per_s = reading.plateau_rad_per_s;
+  out.sweep_rate_rad_per_s2 = reading.sweep_rate_rad_per_s2;
+  const double run = std::round((reading.end_s - reading.start_s) / record.block_s);
+  out.blocks = static_cast<std::size_t>(std::max(run, 1.0));
+  const double central = std::max(1.0, run - 2.0 * std::floor(run / 4.0));
+  out.plateau_se_rad_per_s = std::sqrt(kPi / 2.0) * reading.noise_rad_per_s / std::sqrt(central);
   out.z = z;
-  if (gyro && zone.plateau != 0.0) out.k_from_plateau = gyro->tau_s * zone.sweep_rate_per_s / zone.plateau;
-  out.start_s = blocks[zone.first_block].time_s;
-  out.end_s = blocks[zone.first_block + zone.blocks - 1].time_s;
+  if (gyro && reading.plateau_rad_per_s != 0.0) {
+    out.k_from_plateau = gyro->tau_s * reading.sweep_rate_rad_per_s2 / reading.plateau_rad_per_s;
+  }
+  out.start_s = reading.start_s;
+  out.end_s = reading.end_s;
   return out;
 }
 
@@ -235,7 +251,8 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
   const DerivedQuantities* d = derived ? &*derived : nullptr;
 
   // The gyro-model analysis first: when it fits, the slower log-only fit is not needed.
-  if (gyro) r.gyro_model = gyro_model_analysis(*gyro, log);
+  const SweepRecord record = record_of(log);
+  if (gyro) r.gyro_model = gyro_model_analysis(*gyro, log, record);
   std::optional<SweptLockFit> fit;
   if (zone && !r.gyro_model) fit = fit_log_only(log, r.blocks, *zone, r.ramp_reset, r.block_size);
   if (r.gyro_model) {
@@ -248,7 +265,7 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
     r.bias_rad_per_s = line.bias_rad_per_s;
     r.scale_factor_error = line.scale_error;
   }
-  if (zone) r.zero_output_interval = zero_output_result(*zone, r.blocks, options.z, d);
+  r.zero_output_interval = zero_output_result(record, options.z, d);
   return r;
 }
 

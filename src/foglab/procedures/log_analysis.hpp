@@ -1,14 +1,16 @@
 // The analysis of a recorded rate sweep (`foglab analyze`, later the Python package): dead band, bias and scale
 // factor from the log's samples (analysis/sweep_log.hpp), all in SI units. One call, three readings:
 //   block averages of the output against the applied rate (analysis/block_average.hpp);
-//   the zero-output interval, model-free: the longest flat run of blocks (analysis/zero_output_interval.hpp; the
-//     locked output of a swept gyro is the plateau (tau/k) dOmega/dt, not zero);
+//   the zero-output interval, model-free, on the log recorded as the procedures record a sweep (about 3000 block
+//     means, with resets when the log has them): procedures/zero_output.hpp read_zero_output, the one reading that
+//     `deadband` reports for the same record (a `deadband --out` trace gives deadband's own record back);
 //   the best estimate of the static band, by the first of these that applies:
 //     - with a gyro config of phase-domain crosstalk and a log with a `resets` column, the dead-band procedures' own
 //       analysis (procedures/deadband_procedure.hpp analyze_sweep: the reading bounded by resets, the windowed fit of
 //       the swept loop with the gyro's tau, K_s and crosstalk shape) on block means of the log;
-//     - else the log-only fit of the exact swept model (analysis/swept_lock_fit.hpp) seeded by the interval: the
-//       static band, bias, scale-factor error and time constant tau/k, each with its sigma;
+//     - else the log-only fit of the exact swept model (analysis/swept_lock_fit.hpp), seeded by the longest flat run
+//       of the block averages (analysis/zero_output_interval.hpp, flat within z standard errors): the static band,
+//       bias, scale-factor error and time constant tau/k, each with its sigma;
 //     - else (no flat run) the straight line output = (1 + eps)(applied + bias).
 // bias is the input-equivalent offset inside the loop (Omega_in = applied + bias), so the band is centred on -bias.
 // The result's visit() lists the fields of `foglab analyze --json` (SPEC.md) in their order and units.
@@ -53,16 +55,17 @@ struct AnalyzeOptions {
   double z = 4.0;                              // flatness criterion of the zero-output interval, standard errors
 };
 
+// The zero-output reading (procedures/zero_output.hpp) as the JSON's "zero_output_interval".
 struct ZeroOutputResult {
-  double lower_rad_per_s = 0.0;  // applied rate at the flat run's ends
+  double lower_rad_per_s = 0.0;  // applied rate at the locked run's ends
   double upper_rad_per_s = 0.0;
   double plateau_rad_per_s = 0.0;
-  double plateau_se_rad_per_s = 0.0;
+  double plateau_se_rad_per_s = 0.0;  // of the median: sqrt(pi / 2) sigma_block / sqrt(central blocks)
   double sweep_rate_rad_per_s2 = 0.0;
-  std::size_t blocks = 0;
-  double z = 0.0;
+  std::size_t blocks = 0;             // record blocks in the run
+  double z = 0.0;                     // the flatness criterion of the fit's seed run (AnalyzeOptions::z)
   std::optional<double> k_from_plateau;  // with a gyro config: tau (dOmega/dt) / plateau
-  double start_s = 0.0;                  // time of the run's first and last block (not in the JSON)
+  double start_s = 0.0;                  // when the run begins and ends (not in the JSON)
   double end_s = 0.0;
 
   template <class V>
