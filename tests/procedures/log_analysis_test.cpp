@@ -20,6 +20,7 @@
 
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/io/result_json.hpp"
 
 namespace foglab {
 namespace {
@@ -172,6 +173,57 @@ TEST(LogAnalysis, DISABLED_FitRecoversTheModelsParametersWithinItsSigmas) {
     EXPECT_LT(std::sqrt(z2_h), 2.5);
     EXPECT_LT(std::sqrt(z2_bias), 2.5);
   }
+}
+
+std::vector<std::string> keys_of(const nlohmann::ordered_json& j) {
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  return keys;
+}
+
+// analyze --json's keys, in order (SPEC.md; users' scripts read them), for the log-only fit and for the line.
+TEST(LogAnalysis, JsonKeysInSpecOrder) {
+  SweptLockParams truth;
+  truth.span = kGyroA.span_rad_per_s();
+  truth.time_constant_s = kGyroA.time_constant_s();
+  const AnalyzeResult fit = analyze_log(synthetic_sweep(kGyroA, truth, 1e-4, 2), {}, nullptr);
+  ASSERT_EQ(fit.method, AnalyzeMethod::kFit);
+  const nlohmann::ordered_json j = to_json(fit);
+  EXPECT_EQ(keys_of(j), (std::vector<std::string>{
+                            "log", "samples", "ramp_reset", "method", "lower_deg_per_h", "upper_deg_per_h",
+                            "half_width_deg_per_h", "center_deg_per_h", "bias_deg_per_h", "scale_factor_error_ppm",
+                            "lower_sigma_deg_per_h", "upper_sigma_deg_per_h", "half_width_sigma_deg_per_h",
+                            "bias_sigma_deg_per_h", "scale_factor_error_sigma_ppm", "time_constant_s",
+                            "time_constant_sigma_s", "k_estimate", "fit", "zero_output_interval", "block_size",
+                            "block_applied_deg_per_h", "block_output_deg_per_h", "block_output_se_deg_per_h"}));
+  EXPECT_EQ(keys_of(j["fit"]), (std::vector<std::string>{"converged", "iterations", "residual_rms_deg_per_h",
+                                                         "span_deg_per_h", "first_sample", "end_sample",
+                                                         "samples_fitted", "far_blocks", "starts", "reset_time_s"}));
+  EXPECT_EQ(keys_of(j["zero_output_interval"]),
+            (std::vector<std::string>{"lower_deg_per_h", "upper_deg_per_h", "plateau_deg_per_h", "plateau_se_deg_per_h",
+                                      "sweep_rate_deg_per_h_per_s", "blocks", "z"}));
+  EXPECT_EQ(j["ramp_reset"], "bipolar");
+  EXPECT_TRUE(j["k_estimate"].is_null());  // no gyro config
+  EXPECT_NEAR(j["half_width_deg_per_h"].get<double>(), *fit.half_width_rad_per_s * kDegPerHPerRadPerS, 1e-9);
+
+  SweepLog line;
+  line.source = "line.csv";
+  for (int i = 0; i < 400; ++i) {
+    line.time_s.push_back(0.01 * i);
+    line.applied_rad_per_s.push_back(1e-4 * (i - 200));
+    line.output_rad_per_s.push_back(1.001 * (1e-4 * (i - 200) + 2e-6));
+  }
+  const AnalyzeResult r = analyze_log(line, {}, nullptr);
+  ASSERT_EQ(r.method, AnalyzeMethod::kLine);
+  const nlohmann::ordered_json jl = to_json(r);
+  EXPECT_EQ(keys_of(jl), (std::vector<std::string>{
+                             "log", "samples", "ramp_reset", "method", "lower_deg_per_h", "upper_deg_per_h",
+                             "half_width_deg_per_h", "center_deg_per_h", "bias_deg_per_h", "scale_factor_error_ppm",
+                             "zero_output_interval", "block_size", "block_applied_deg_per_h", "block_output_deg_per_h",
+                             "block_output_se_deg_per_h"}));
+  EXPECT_EQ(jl["method"], "line (no zero-output interval found)");
+  EXPECT_NEAR(jl["scale_factor_error_ppm"].get<double>(), 1000.0, 1e-6);
+  EXPECT_NEAR(jl["bias_deg_per_h"].get<double>(), 2e-6 * kDegPerHPerRadPerS, 1e-9);
 }
 
 TEST(LogAnalysis, RefusesWhatIsNoSweep) {
