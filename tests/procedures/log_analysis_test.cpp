@@ -39,8 +39,8 @@ constexpr ModelGyro kGyroB{500.0, 0.08, 1e-4, LockArchitecture::kCentered};
 
 TEST(SweptLockModel, StaticBandPerArchitecture) {
   SweptLockParams p;
-  p.span = 2.0;
-  p.bias = 0.25;
+  p.span_rad_per_s = 2.0;
+  p.bias_rad_per_s = 0.25;
   EXPECT_EQ(static_band(p, LockArchitecture::kBipolar), std::make_pair(-2.25, 1.75));
   EXPECT_EQ(static_band(p, LockArchitecture::kCentered), std::make_pair(-1.25, 0.75));
   EXPECT_EQ(static_band(p, LockArchitecture::kWrap), std::make_pair(-2.25, -0.25));
@@ -53,7 +53,7 @@ TEST(SweptLockModel, SteadyStateIsTheClosedForm) {
     ASSERT_TRUE(b);
     const double x = h / std::abs(w);
     EXPECT_NEAR(b->period_s, T * std::log(1.0 / (1.0 - x)), 1e-12 * b->period_s);
-    EXPECT_NEAR(b->output, std::copysign(h * T / b->period_s, w), 1e-12 * h);
+    EXPECT_NEAR(b->output_rad_per_s, std::copysign(h * T / b->period_s, w), 1e-12 * h);
     const auto c = steady_state(w, h, T, LockArchitecture::kCentered);
     ASSERT_TRUE(c);
     EXPECT_NEAR(c->period_s, T * std::log((std::abs(w) + 0.5 * h) / (std::abs(w) - 0.5 * h)), 1e-12 * c->period_s);
@@ -65,7 +65,7 @@ TEST(SweptLockModel, SteadyStateIsTheClosedForm) {
   EXPECT_FALSE(steady_state(-0.5 * h, h, T, LockArchitecture::kWrap));
   EXPECT_TRUE(steady_state(0.51 * h, h, T, LockArchitecture::kCentered));
   // Far from the band the output approaches the input: W - h/2 (bipolar series phi_s - pi k).
-  EXPECT_NEAR(steady_state(100.0 * h, h, T, LockArchitecture::kBipolar)->output, 100.0 * h - 0.5 * h, 1e-3 * h);
+  EXPECT_NEAR(steady_state(100.0 * h, h, T, LockArchitecture::kBipolar)->output_rad_per_s, 100.0 * h - 0.5 * h, 1e-3 * h);
 }
 
 // Samples every dt of the model over n samples for applied(t) = a0 + c t.
@@ -85,27 +85,27 @@ std::vector<double> model_output(const SweptLockParams& p, LockArchitecture arch
 TEST(SweptLockModel, LockedOutputIsThePlateau) {
   for (const ModelGyro& g : {kGyroA, kGyroB}) {
     SweptLockParams p;
-    p.span = g.span_rad_per_s();
+    p.span_rad_per_s = g.span_rad_per_s();
     p.time_constant_s = g.time_constant_s();
     p.scale_error = 1e-3;
-    p.bias = 0.05 * p.span;
-    const double c = 0.2 * p.span / (20.0 * p.time_constant_s);  // a fifth of the band in 20 T
+    p.bias_rad_per_s = 0.05 * p.span_rad_per_s;
+    const double c = 0.2 * p.span_rad_per_s / (20.0 * p.time_constant_s);  // a fifth of the band in 20 T
     const auto [lower, upper] = static_band(p, g.arch);
     const double dt = p.time_constant_s / 10.0;
     const auto y = model_output(p, g.arch, 0.5 * (lower + upper), c, dt, 200);
     ASSERT_EQ(y.size(), 200u);
     // Started on the locked trajectory: the output is the plateau from the first sample on.
-    for (const double v : y) EXPECT_NEAR(v, (1.0 + p.scale_error) * p.time_constant_s * c, 1e-9 * p.span);
+    for (const double v : y) EXPECT_NEAR(v, (1.0 + p.scale_error) * p.time_constant_s * c, 1e-9 * p.span_rad_per_s);
   }
 }
 
 TEST(SweptLockModel, MeanOutsideTheBandIsTheSteadyState) {
   for (const ModelGyro& g : {kGyroA, kGyroB}) {
     SweptLockParams p;
-    p.span = g.span_rad_per_s();
+    p.span_rad_per_s = g.span_rad_per_s();
     p.time_constant_s = g.time_constant_s();
-    for (const double w : {1.3 * p.span, -2.0 * p.span, 5.0 * p.span}) {
-      const auto ss = steady_state(w, p.span, p.time_constant_s, g.arch);
+    for (const double w : {1.3 * p.span_rad_per_s, -2.0 * p.span_rad_per_s, 5.0 * p.span_rad_per_s}) {
+      const auto ss = steady_state(w, p.span_rad_per_s, p.time_constant_s, g.arch);
       ASSERT_TRUE(ss);
       const double dt = ss->period_s / 7.3;
       const std::size_t n = 7300;  // 1000 periods
@@ -113,7 +113,7 @@ TEST(SweptLockModel, MeanOutsideTheBandIsTheSteadyState) {
       double mean = 0.0;
       for (const double v : y) mean += v / static_cast<double>(n);
       // The mean over D = n dt is -T (change of u) / D: within one period's h T / D of the steady state.
-      EXPECT_NEAR(mean, ss->output, p.span * p.time_constant_s / (static_cast<double>(n) * dt)) << w / p.span;
+      EXPECT_NEAR(mean, ss->output_rad_per_s, p.span_rad_per_s * p.time_constant_s / (static_cast<double>(n) * dt)) << w / p.span_rad_per_s;
     }
   }
 }
@@ -131,7 +131,7 @@ SweepLog synthetic_sweep(const ModelGyro& g, const SweptLockParams& truth, doubl
   log.source = "synthetic";
   log.output_rad_per_s = model_output(truth, g.arch, center - 3.0 * half, c, dt, n, &log.time_s, &log.applied_rad_per_s);
   std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, noise_fraction * truth.span);
+  std::normal_distribution<double> noise(0.0, noise_fraction * truth.span_rad_per_s);
   for (double& y : log.output_rad_per_s) y += noise(rng);
   return log;
 }
@@ -144,9 +144,9 @@ SweepLog synthetic_sweep(const ModelGyro& g, const SweptLockParams& truth, doubl
 TEST(LogAnalysis, DISABLED_FitRecoversTheModelsParametersWithinItsSigmas) {
   for (const ModelGyro& g : {kGyroA, kGyroB}) {
     SweptLockParams truth;
-    truth.span = g.span_rad_per_s();
+    truth.span_rad_per_s = g.span_rad_per_s();
     truth.time_constant_s = g.time_constant_s();
-    truth.bias = 0.03 * truth.span;
+    truth.bias_rad_per_s = 0.03 * truth.span_rad_per_s;
     truth.scale_error = 2e-3;
     AnalyzeOptions options;
     options.ramp_reset = g.arch;
@@ -158,15 +158,15 @@ TEST(LogAnalysis, DISABLED_FitRecoversTheModelsParametersWithinItsSigmas) {
       ASSERT_EQ(r.method, AnalyzeMethod::kFit) << seed;
       ASSERT_TRUE(r.fit && r.log_fit);
       const SweptLockFit& f = *r.log_fit;
-      EXPECT_NEAR(f.value.span, truth.span, 4.0 * f.sigma.span) << seed;
+      EXPECT_NEAR(f.value.span_rad_per_s, truth.span_rad_per_s, 4.0 * f.sigma.span_rad_per_s) << seed;
       EXPECT_NEAR(f.value.time_constant_s, truth.time_constant_s, 4.0 * f.sigma.time_constant_s) << seed;
-      EXPECT_NEAR(f.value.bias, truth.bias, 4.0 * f.sigma.bias) << seed;
+      EXPECT_NEAR(f.value.bias_rad_per_s, truth.bias_rad_per_s, 4.0 * f.sigma.bias_rad_per_s) << seed;
       EXPECT_NEAR(f.value.scale_error, truth.scale_error, 4.0 * f.sigma.scale_error) << seed;
       const auto [lower, upper] = static_band(truth, g.arch);
       EXPECT_NEAR(*r.lower_rad_per_s, lower, 4.0 * r.fit->lower_sigma_rad_per_s) << seed;
       EXPECT_NEAR(*r.upper_rad_per_s, upper, 4.0 * r.fit->upper_sigma_rad_per_s) << seed;
-      z2_h += std::pow((f.value.span - truth.span) / f.sigma.span, 2) / kSeeds;
-      z2_bias += std::pow((f.value.bias - truth.bias) / f.sigma.bias, 2) / kSeeds;
+      z2_h += std::pow((f.value.span_rad_per_s - truth.span_rad_per_s) / f.sigma.span_rad_per_s, 2) / kSeeds;
+      z2_bias += std::pow((f.value.bias_rad_per_s - truth.bias_rad_per_s) / f.sigma.bias_rad_per_s, 2) / kSeeds;
     }
     // The sigmas against the scatter: rms of error / sigma within 1/2.5 .. 2.5 allows for 4 seeds' chance (the
     // rms of 4 unit normals lies in [0.25, 2.0] with probability > 0.99) and a sigma off by 25 %.
@@ -184,7 +184,7 @@ std::vector<std::string> keys_of(const nlohmann::ordered_json& j) {
 // analyze --json's keys, in order (SPEC.md; users' scripts read them), for the log-only fit and for the line.
 TEST(LogAnalysis, JsonKeysInSpecOrder) {
   SweptLockParams truth;
-  truth.span = kGyroA.span_rad_per_s();
+  truth.span_rad_per_s = kGyroA.span_rad_per_s();
   truth.time_constant_s = kGyroA.time_constant_s();
   const AnalyzeResult fit = analyze_log(synthetic_sweep(kGyroA, truth, 1e-4, 2), {}, nullptr);
   ASSERT_EQ(fit.method, AnalyzeMethod::kFit);

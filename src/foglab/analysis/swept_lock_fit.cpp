@@ -94,7 +94,7 @@ struct Coordinates {
   Vec pack(const SweptLockParams& p) const {
     Vec v;
     const double f = std::clamp((p.start_time_s - lo) / (hi - lo), 1e-6, 1.0 - 1e-6);
-    v << p.bias, p.scale_error, std::log(p.span), std::log(p.time_constant_s), std::tan(kPi * (f - 0.5));
+    v << p.bias_rad_per_s, p.scale_error, std::log(p.span_rad_per_s), std::log(p.time_constant_s), std::tan(kPi * (f - 0.5));
     return v;
   }
   SweptLockParams unpack(const Vec& v) const {
@@ -107,9 +107,9 @@ struct Coordinates {
 
 std::pair<double, double> static_band(const SweptLockParams& p, LockArchitecture arch) {
   switch (arch) {
-    case LockArchitecture::kBipolar: return {-p.span - p.bias, p.span - p.bias};
-    case LockArchitecture::kCentered: return {-0.5 * p.span - p.bias, 0.5 * p.span - p.bias};
-    case LockArchitecture::kWrap: return {-p.span - p.bias, -p.bias};
+    case LockArchitecture::kBipolar: return {-p.span_rad_per_s - p.bias_rad_per_s, p.span_rad_per_s - p.bias_rad_per_s};
+    case LockArchitecture::kCentered: return {-0.5 * p.span_rad_per_s - p.bias_rad_per_s, 0.5 * p.span_rad_per_s - p.bias_rad_per_s};
+    case LockArchitecture::kWrap: return {-p.span_rad_per_s - p.bias_rad_per_s, -p.bias_rad_per_s};
   }
   return {0.0, 0.0};
 }
@@ -142,8 +142,8 @@ double integrate_span(LockArchitecture arch, const SweptLockParams& p, std::span
     const std::size_t j = piece_of(t, x);
     const double c = (a[j + 1] - a[j]) / (t[j + 1] - t[j]);
     const double end = (j + 2 < t.size() && t[j + 1] > x) ? std::min(x1, t[j + 1]) : x1;
-    const double al = a[j] + c * (x - t[j]) + p.bias;
-    du += integrate_piece(arch, p.span, p.time_constant_s, al, c, end - x, u, budget);
+    const double al = a[j] + c * (x - t[j]) + p.bias_rad_per_s;
+    du += integrate_piece(arch, p.span_rad_per_s, p.time_constant_s, al, c, end - x, u, budget);
     x = end;
   }
   return du;
@@ -211,7 +211,7 @@ std::optional<SteadyState> steady_state(double w, double h, double T, LockArchit
 std::vector<double> swept_lock_model(const SweptLockParams& p, LockArchitecture arch, std::span<const double> t,
                                      std::span<const double> a, const SweepStart& start, long max_steps) {
   FOGLAB_CHECK(t.size() == a.size() && t.size() >= 2, "model needs two samples");
-  FOGLAB_CHECK(p.span > 0.0 && p.time_constant_s > 0.0 && std::isfinite(p.span) && std::isfinite(p.time_constant_s),
+  FOGLAB_CHECK(p.span_rad_per_s > 0.0 && p.time_constant_s > 0.0 && std::isfinite(p.span_rad_per_s) && std::isfinite(p.time_constant_s),
                "positive span and time constant");
   FOGLAB_CHECK(start.first_sample < t.size(), "start inside the record");
   const std::size_t n = t.size();
@@ -221,12 +221,12 @@ std::vector<double> swept_lock_model(const SweptLockParams& p, LockArchitecture 
   long budget = max_steps;
   if (start.after_reset && i0 >= 1) {
     const double tr = std::clamp(p.start_time_s, left_edge(t, i0 - 1), x);  // the fit keeps it inside
-    u = after_reset(arch, p.span, start.at_upper);
+    u = after_reset(arch, p.span_rad_per_s, start.at_upper);
     integrate_span(arch, p, t, a, tr, x, u, budget);
   } else {
     const std::size_t j = piece_of(t, x);
     const double c = (a[j + 1] - a[j]) / (t[j + 1] - t[j]);
-    u = wrap_into(arch, p.span, -(a[j] + c * (x - t[j]) + p.bias) + c * p.time_constant_s);
+    u = wrap_into(arch, p.span_rad_per_s, -(a[j] + c * (x - t[j]) + p.bias_rad_per_s) + c * p.time_constant_s);
   }
   std::vector<double> out(n - i0);
   for (std::size_t i = i0; i < n; ++i) {
@@ -289,7 +289,7 @@ struct SweptLockProblem {
     const auto nf = static_cast<Eigen::Index>(use_far ? far.size() : 0);
     res.setZero(n + nf);
     const double inf = std::numeric_limits<double>::infinity();
-    if (!v.allFinite() || !(p.span > 0.0) || !(p.time_constant_s > 0.0) || !std::isfinite(p.span) ||
+    if (!v.allFinite() || !(p.span_rad_per_s > 0.0) || !(p.time_constant_s > 0.0) || !std::isfinite(p.span_rad_per_s) ||
         !std::isfinite(p.time_constant_s)) {
       return inf;
     }
@@ -306,12 +306,12 @@ struct SweptLockProblem {
     far_used = 0;
     for (Eigen::Index k = 0; k < nf; ++k) {
       const FarBlock& f = far[static_cast<std::size_t>(k)];
-      const auto ss = steady_state(f.applied + p.bias, p.span, p.time_constant_s, arch);
+      const auto ss = steady_state(f.applied + p.bias_rad_per_s, p.span_rad_per_s, p.time_constant_s, arch);
       if (!ss || ss->period_s * 10.0 > f.duration) continue;
       const double sigma = far_sigma > 0.0 ? far_sigma
-                                           : std::max(p.span * ss->period_s / f.duration,
+                                           : std::max(p.span_rad_per_s * ss->period_s / f.duration,
                                                       sample_sigma / std::sqrt(static_cast<double>(block)));
-      res(n + k) = (f.output - (1.0 + p.scale_error) * ss->output) / sigma;
+      res(n + k) = (f.output - (1.0 + p.scale_error) * ss->output_rad_per_s) / sigma;
       ++far_used;
     }
     const double cost = res.squaredNorm();
@@ -323,9 +323,9 @@ struct SweptLockProblem {
     double sum = 0.0;
     const SweptLockParams p = coords.unpack(v);
     for (const FarBlock& f : far) {
-      const auto ss = steady_state(f.applied + p.bias, p.span, p.time_constant_s, arch);
+      const auto ss = steady_state(f.applied + p.bias_rad_per_s, p.span_rad_per_s, p.time_constant_s, arch);
       if (!ss || ss->period_s * 10.0 > f.duration) continue;
-      const double d = f.output - (1.0 + p.scale_error) * ss->output;
+      const double d = f.output - (1.0 + p.scale_error) * ss->output_rad_per_s;
       sum += d * d;
     }
     return std::sqrt(sum / static_cast<double>(far_used));
@@ -397,21 +397,21 @@ void set_uncertainties(SweptLockFit& fit, const Eigen::MatrixXd& jac, double s2,
   const Mat cov = scale.asDiagonal() * corr.completeOrthogonalDecomposition().pseudoInverse() * scale.asDiagonal() * s2;
   // Back to (bias, eps, h, T, u0): d h = h d log h, d T = T d log T.
   Vec d;
-  d << 1.0, 1.0, fit.value.span, fit.value.time_constant_s, coords.dt_dtheta(v);
+  d << 1.0, 1.0, fit.value.span_rad_per_s, fit.value.time_constant_s, coords.dt_dtheta(v);
   const Mat c = d.asDiagonal() * cov * d.asDiagonal();
   fit.sigma = {std::sqrt(c(0, 0)), std::sqrt(c(1, 1)), std::sqrt(c(2, 2)), std::sqrt(c(3, 3)), std::sqrt(c(4, 4))};
   const auto [lo, hi] = static_band(fit.value, arch);
-  fit.lower = lo;
-  fit.upper = hi;
+  fit.lower_rad_per_s = lo;
+  fit.upper_rad_per_s = hi;
   // An edge at f h - bias (f = -1 .. 1 per architecture): variance f^2 var h + var bias - 2 f cov(h, bias).
   auto edge_sigma = [&](double f) { return std::sqrt(std::max(0.0, f * f * c(2, 2) + c(0, 0) - 2.0 * f * c(0, 2))); };
   const double half = arch == LockArchitecture::kBipolar ? 1.0 : 0.5;  // half width / h
   const double f_lower = arch == LockArchitecture::kCentered ? -0.5 : -1.0;
   const double f_upper = arch == LockArchitecture::kBipolar ? 1.0 : arch == LockArchitecture::kCentered ? 0.5 : 0.0;
-  fit.lower_sigma = edge_sigma(f_lower);
-  fit.upper_sigma = edge_sigma(f_upper);
-  fit.half_width = half * fit.value.span;
-  fit.half_width_sigma = half * fit.sigma.span;
+  fit.lower_sigma_rad_per_s = edge_sigma(f_lower);
+  fit.upper_sigma_rad_per_s = edge_sigma(f_upper);
+  fit.half_width_rad_per_s = half * fit.value.span_rad_per_s;
+  fit.half_width_sigma_rad_per_s = half * fit.sigma.span_rad_per_s;
 }
 
 }  // namespace
@@ -422,7 +422,7 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
   FOGLAB_CHECK(t.size() == a.size() && a.size() == y.size(), "columns of equal length");
   FOGLAB_CHECK(start.first_sample + 10 <= end && end <= y.size(), "fit needs 10 samples");
   FOGLAB_CHECK(block >= 1, "block >= 1");
-  FOGLAB_CHECK(guess.span > 0.0 && guess.time_constant_s > 0.0, "positive guesses");
+  FOGLAB_CHECK(guess.span_rad_per_s > 0.0 && guess.time_constant_s > 0.0, "positive guesses");
   SweptLockProblem pb{t, a, y, arch, start, block, far_blocks(t, a, y, start, end, block), {}};
   if (start.after_reset) {
     pb.coords.lo = left_edge(t, start.first_sample - 1);
@@ -443,7 +443,7 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
     fit.failed = true;
     return fit;
   }
-  const std::array<double, kParams> steps{1e-4 * guess.span, 1e-6, 1e-5, 1e-5, 1e-3};
+  const std::array<double, kParams> steps{1e-4 * guess.span_rad_per_s, 1e-6, 1e-5, 1e-5, 1e-3};
   Eigen::MatrixXd jac;
   double lambda = 1e-3;
   // Continuation: the sawtooth after the exit is a long oscillation whose phase the parameters move, so the cost
@@ -457,12 +457,12 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
     if (pb.n == total && pb.use_far) {
       // Second far pass: weight the far blocks by their own scatter instead of the partial-period bound.
       if (far_passes++ > 0 || pb.far_used < 3) break;
-      pb.far_sigma = std::max(pb.far_rms(v), 1e-12 * guess.span);
+      pb.far_sigma = std::max(pb.far_rms(v), 1e-12 * guess.span_rad_per_s);
       continue;
     }
     if (pb.n == total) {
       // The window alone is fitted: its residual rms is the sample noise (model error included); add the far blocks.
-      pb.sample_sigma = std::max(std::sqrt(cost / static_cast<double>(pb.n)) * pb.sample_sigma, 1e-12 * guess.span);
+      pb.sample_sigma = std::max(std::sqrt(cost / static_cast<double>(pb.n)) * pb.sample_sigma, 1e-12 * guess.span_rad_per_s);
       pb.use_far = true;
     }
     pb.n = std::min(total, 2 * pb.n);
@@ -473,7 +473,7 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
   const double dof = static_cast<double>(pb.n) + static_cast<double>(pb.far_used) - kParams;
   const double s2 = dof > 0.0 ? cost / dof : 0.0;
   pb.use_far = false;
-  fit.residual_rms = std::sqrt(pb.residuals(v, res) / static_cast<double>(pb.n)) * pb.sample_sigma;
+  fit.residual_rms_rad_per_s = std::sqrt(pb.residuals(v, res) / static_cast<double>(pb.n)) * pb.sample_sigma;
   set_uncertainties(fit, jac, s2, v, pb.coords, arch);
   return fit;
 }

@@ -1,5 +1,5 @@
 // The exact slow-time model of a linear-crosstalk loop under a swept input (PHYSICS.md sections 3 and 5), written
-// in rate units so that a log alone determines it. With u = k R / K_s (the crosstalk error as a rate),
+// in rate units (rad/s) so that a log alone determines it. With u = k R / K_s (the crosstalk error as a rate),
 // h = 2 pi k / K_s (the rate of one full ramp span of error) and T = tau / k, the loop tau dR/dt = -(phi_s + k R)
 // becomes
 //   du/dt = -(Omega_in(t) + u) / T,   Omega_in = applied(t) + bias,   output = (1 + eps) (Omega_in + u)
@@ -57,9 +57,9 @@ inline constexpr long kStepsPerSample = 256;
 inline constexpr long kMaxModelSteps = 100'000'000;
 
 struct SweptLockParams {
-  double bias = 0.0;             // rate units of the log (deg/h in the CLI)
+  double bias_rad_per_s = 0.0;   // b: Omega_in = applied + b
   double scale_error = 0.0;      // eps
-  double span = 1.0;             // h
+  double span_rad_per_s = 1.0;   // h
   double time_constant_s = 1.0;  // T = tau / k
   double start_time_s = 0.0;     // t_r, when the model starts after a reset
 };
@@ -88,7 +88,7 @@ std::size_t find_sweep_end(std::span<const double> output, std::size_t lock_last
 
 // The steady-state mean output at constant Omega_in (before 1 + eps) and its reset period; nullopt when locked.
 struct SteadyState {
-  double output = 0.0;
+  double output_rad_per_s = 0.0;
   double period_s = 0.0;
 };
 std::optional<SteadyState> steady_state(double omega_in, double span, double time_constant_s, LockArchitecture arch);
@@ -96,9 +96,9 @@ std::optional<SteadyState> steady_state(double omega_in, double span, double tim
 struct SweptLockFit {
   SweptLockParams value;
   SweptLockParams sigma;
-  double lower = 0.0, upper = 0.0, lower_sigma = 0.0, upper_sigma = 0.0;
-  double half_width = 0.0, half_width_sigma = 0.0;
-  double residual_rms = 0.0;
+  double lower_rad_per_s = 0.0, upper_rad_per_s = 0.0, lower_sigma_rad_per_s = 0.0, upper_sigma_rad_per_s = 0.0;
+  double half_width_rad_per_s = 0.0, half_width_sigma_rad_per_s = 0.0;
+  double residual_rms_rad_per_s = 0.0;
   SweepStart start;
   std::size_t end = 0;
   std::size_t samples_fitted = 0;

@@ -56,27 +56,27 @@ std::optional<ZeroOutputInterval> zero_output_interval(std::span<const Block> b,
   ZeroOutputInterval out;
   out.first_block = best.first;
   out.blocks = best.count;
-  out.lower = b[best.first].applied_min;
-  out.upper = b[best.first].applied_max;
+  out.lower_rad_per_s = b[best.first].applied_min;
+  out.upper_rad_per_s = b[best.first].applied_max;
   double sum = 0.0, var = 0.0, st = 0.0, sa = 0.0;
   for (std::size_t l = best.first; l < best.first + best.count; ++l) {
-    out.lower = std::min(out.lower, b[l].applied_min);
-    out.upper = std::max(out.upper, b[l].applied_max);
+    out.lower_rad_per_s = std::min(out.lower_rad_per_s, b[l].applied_min);
+    out.upper_rad_per_s = std::max(out.upper_rad_per_s, b[l].applied_max);
     sum += b[l].output;
     var += b[l].output_se * b[l].output_se;
     st += b[l].time_s;
     sa += b[l].applied;
   }
   const double n = static_cast<double>(best.count);
-  out.plateau = sum / n;
-  out.plateau_se = std::sqrt(var) / n;
+  out.plateau_rad_per_s = sum / n;
+  out.plateau_se_rad_per_s = std::sqrt(var) / n;
   const double tm = st / n, am = sa / n;
   double num = 0.0, den = 0.0;
   for (std::size_t l = best.first; l < best.first + best.count; ++l) {
     num += (b[l].time_s - tm) * (b[l].applied - am);
     den += (b[l].time_s - tm) * (b[l].time_s - tm);
   }
-  out.sweep_rate_per_s = den > 0.0 ? num / den : 0.0;
+  out.sweep_rate_rad_per_s2 = den > 0.0 ? num / den : 0.0;
   return out;
 }
 

@@ -17,11 +17,11 @@
 namespace foglab {
 
 struct ZeroOutputInterval {
-  double lower = 0.0;  // applied rate
-  double upper = 0.0;
-  double plateau = 0.0;        // output level inside
-  double plateau_se = 0.0;
-  double sweep_rate_per_s = 0.0;  // d(applied)/dt over the run, from a least-squares line
+  double lower_rad_per_s = 0.0;  // applied rate (the blocks' unit: rad/s in the library)
+  double upper_rad_per_s = 0.0;
+  double plateau_rad_per_s = 0.0;  // output level inside
+  double plateau_se_rad_per_s = 0.0;
+  double sweep_rate_rad_per_s2 = 0.0;  // d(applied)/dt over the run, from a least-squares line
   std::size_t first_block = 0;
   std::size_t blocks = 0;
 };

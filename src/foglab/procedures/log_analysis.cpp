@@ -90,19 +90,19 @@ std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, cons
 // reset period diverges at the edge).
 SweptLockParams fit_guess(const SweepLog& s, std::span<const Block> blocks, const ZeroOutputInterval& zone,
                           LockArchitecture arch) {
-  const double sign = zone.sweep_rate_per_s >= 0.0 ? 1.0 : -1.0;
-  const double exit_edge = (sign > 0.0 ? zone.upper : zone.lower) - zone.plateau;
-  double entry_edge = sign > 0.0 ? zone.lower : zone.upper;
+  const double sign = zone.sweep_rate_rad_per_s2 >= 0.0 ? 1.0 : -1.0;
+  const double exit_edge = (sign > 0.0 ? zone.upper_rad_per_s : zone.lower_rad_per_s) - zone.plateau_rad_per_s;
+  double entry_edge = sign > 0.0 ? zone.lower_rad_per_s : zone.upper_rad_per_s;
   const SweepStart last = find_sweep_start(s.output_rad_per_s, blocks[zone.first_block].first,
-                                           0.5 * (zone.upper - zone.lower), sign, 1);
+                                           0.5 * (zone.upper_rad_per_s - zone.lower_rad_per_s), sign, 1);
   if (last.after_reset) entry_edge = s.applied_rad_per_s[last.first_sample - 1];
   const double lo = std::min(entry_edge, exit_edge), hi = std::max(entry_edge, exit_edge);
   SweptLockParams guess;
   const double width = hi - lo;
-  guess.span = std::max(arch == LockArchitecture::kBipolar ? 0.5 * width : width, deg_per_h_to_rad_per_s(1e-12));
-  guess.bias = arch == LockArchitecture::kWrap ? -hi : -0.5 * (hi + lo);
+  guess.span_rad_per_s = std::max(arch == LockArchitecture::kBipolar ? 0.5 * width : width, deg_per_h_to_rad_per_s(1e-12));
+  guess.bias_rad_per_s = arch == LockArchitecture::kWrap ? -hi : -0.5 * (hi + lo);
   const double duration = blocks[zone.first_block + zone.blocks - 1].time_s - blocks[zone.first_block].time_s;
-  const double tc = zone.sweep_rate_per_s != 0.0 ? zone.plateau / zone.sweep_rate_per_s : 0.0;
+  const double tc = zone.sweep_rate_rad_per_s2 != 0.0 ? zone.plateau_rad_per_s / zone.sweep_rate_rad_per_s2 : 0.0;
   guess.time_constant_s = tc > 0.0 && tc < duration ? tc : std::max(duration / 50.0, 1e-6);
   return guess;
 }
@@ -114,22 +114,22 @@ std::optional<SweptLockFit> fit_log_only(const SweepLog& s, std::span<const Bloc
                                          const ZeroOutputInterval& zone, LockArchitecture arch,
                                          std::size_t block_size) {
   const SweptLockParams guess = fit_guess(s, blocks, zone, arch);
-  const double sign = zone.sweep_rate_per_s >= 0.0 ? 1.0 : -1.0;
+  const double sign = zone.sweep_rate_rad_per_s2 >= 0.0 ? 1.0 : -1.0;
   const std::size_t end = find_sweep_end(s.output_rad_per_s, blocks[zone.first_block + zone.blocks - 1].first +
-                                                                 block_size - 1, guess.span, sign);
+                                                                 block_size - 1, guess.span_rad_per_s, sign);
   // Far blocks of ~20 T hold >= 10 reset periods down to 1.3 half-widths from a bipolar band.
   const double period = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
   const auto far_block = static_cast<std::size_t>(std::max(1.0, std::round(20.0 * guess.time_constant_s / period)));
   std::optional<SweptLockFit> fit;
   for (int resets = 3; resets >= 1; --resets) {
-    const SweepStart start = find_sweep_start(s.output_rad_per_s, blocks[zone.first_block].first, guess.span, sign,
+    const SweepStart start = find_sweep_start(s.output_rad_per_s, blocks[zone.first_block].first, guess.span_rad_per_s, sign,
                                               resets);
     if (start.first_sample + 10 > end) continue;
     SweptLockFit f = fit_swept_lock(s.time_s, s.applied_rad_per_s, s.output_rad_per_s, arch, guess, start, end,
                                     far_block);
     // A converged fit beats one that is not (whose residual, over a shorter window, is no comparison).
     const bool better = !fit || (f.converged && !fit->converged) ||
-                        (f.converged == fit->converged && f.residual_rms < fit->residual_rms);
+                        (f.converged == fit->converged && f.residual_rms_rad_per_s < fit->residual_rms_rad_per_s);
     if (!f.failed && better) fit = f;
     if (!start.after_reset) break;
   }
@@ -181,22 +181,22 @@ void fill_from_model(AnalyzeResult& r, const DeadbandResult& m) {
 
 void fill_from_fit(AnalyzeResult& r, const SweptLockFit& f, const DerivedQuantities* gyro) {
   r.method = AnalyzeMethod::kFit;
-  set_band(r, f.lower, f.upper, f.half_width);
-  r.bias_rad_per_s = f.value.bias;
+  set_band(r, f.lower_rad_per_s, f.upper_rad_per_s, f.half_width_rad_per_s);
+  r.bias_rad_per_s = f.value.bias_rad_per_s;
   r.scale_factor_error = f.value.scale_error;
   LogFitResult out;
-  out.lower_sigma_rad_per_s = f.lower_sigma;
-  out.upper_sigma_rad_per_s = f.upper_sigma;
-  out.half_width_sigma_rad_per_s = f.half_width_sigma;
-  out.bias_sigma_rad_per_s = f.sigma.bias;
+  out.lower_sigma_rad_per_s = f.lower_sigma_rad_per_s;
+  out.upper_sigma_rad_per_s = f.upper_sigma_rad_per_s;
+  out.half_width_sigma_rad_per_s = f.half_width_sigma_rad_per_s;
+  out.bias_sigma_rad_per_s = f.sigma.bias_rad_per_s;
   out.scale_factor_error_sigma = f.sigma.scale_error;
   out.time_constant_s = f.value.time_constant_s;
   out.time_constant_sigma_s = f.sigma.time_constant_s;
   LogFitDetails& d = out.details;
   d.converged = f.converged;
   d.iterations = f.iterations;
-  d.residual_rms_rad_per_s = f.residual_rms;
-  d.span_rad_per_s = f.value.span;
+  d.residual_rms_rad_per_s = f.residual_rms_rad_per_s;
+  d.span_rad_per_s = f.value.span_rad_per_s;
   d.first_sample = f.start.first_sample;
   d.end_sample = f.end;
   d.samples_fitted = f.samples_fitted;
@@ -206,7 +206,7 @@ void fill_from_fit(AnalyzeResult& r, const SweptLockFit& f, const DerivedQuantit
   r.fit = out;
   if (gyro) {
     // h = 2 pi k / K_s and T = tau / k.
-    r.k_estimate = f.value.span * gyro->sagnac_scale_s / kTwoPi;
+    r.k_estimate = f.value.span_rad_per_s * gyro->sagnac_scale_s / kTwoPi;
     r.k_from_time_constant = gyro->tau_s / f.value.time_constant_s;
   }
   r.log_fit = f;
