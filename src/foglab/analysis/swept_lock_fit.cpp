@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "foglab/analysis/levenberg_marquardt.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 
@@ -332,8 +333,8 @@ struct SweptLockProblem {
   }
 };
 
-// One stage of Levenberg-Marquardt on the problem's current window (central differences in the fit's
-// coordinates, Marquardt's diagonal scaling). Returns false when the model's domain or its step budget ends within
+// One stage of Levenberg-Marquardt on the problem's current window (levenberg_marquardt.hpp: central differences in
+// the fit's coordinates, Marquardt's diagonal scaling). Returns false when the model's domain or its step budget ends within
 // a difference step (the fit fails).
 bool lm_stage(SweptLockProblem& pb, const std::array<double, kParams>& steps, Vec& v, double& cost,
               Eigen::MatrixXd& jac, double& lambda, SweptLockFit& fit) {
@@ -343,14 +344,9 @@ bool lm_stage(SweptLockProblem& pb, const std::array<double, kParams>& steps, Ve
   fit.converged = false;
   for (int iter = 0; iter < 60; ++iter) {
     ++fit.iterations;
-    for (int j = 0; j < kParams; ++j) {
-      Vec vp = v, vm = v;
-      vp(j) += steps[static_cast<std::size_t>(j)];
-      vm(j) -= steps[static_cast<std::size_t>(j)];
-      Eigen::VectorXd rp, rm;
-      if (!std::isfinite(pb.residuals(vp, rp)) || !std::isfinite(pb.residuals(vm, rm))) return false;
-      jac.col(j) = -(rp - rm) / (2.0 * steps[static_cast<std::size_t>(j)]);  // d model / d v
-    }
+    auto residuals = [&](const Vec& x, Eigen::VectorXd& out) { return std::isfinite(pb.residuals(x, out)); };
+    if (!lm::jacobian<kParams>(residuals, v, steps, nullptr, jac)) return false;
+    jac = -jac;  // d model / d v
     // eps is measured by the far blocks only: in the window it would absorb the sawtooth's phase error after the
     // exit (the window's rows of d/d eps are dropped; the window's residuals still use the current eps).
     jac.col(1).head(pb.n).setZero();
@@ -359,9 +355,7 @@ bool lm_stage(SweptLockProblem& pb, const std::array<double, kParams>& steps, Ve
     const Vec jtr = jac.transpose() * res;
     bool accepted = false;
     for (int tries = 0; tries < 12; ++tries) {
-      Mat damped = jtj;
-      for (int j = 0; j < kParams; ++j) damped(j, j) = damped(j, j) > 0.0 ? damped(j, j) * (1.0 + lambda) : 1.0;
-      const Vec trial = v + damped.ldlt().solve(jtr);
+      const Vec trial = v + lm::damped_step<kParams>(jtj, jtr, lambda);
       Eigen::VectorXd rt;
       const double ct = pb.residuals(trial, rt);
       if (std::isfinite(ct) && ct < cost) {

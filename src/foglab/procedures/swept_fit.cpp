@@ -1,9 +1,12 @@
 #include "foglab/procedures/swept_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Dense>
+
+#include "foglab/analysis/levenberg_marquardt.hpp"
 
 namespace foglab {
 
@@ -58,18 +61,17 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   };
   const Eigen::Vector3d typical(std::max(std::abs(initial.scale), 1e-30),
                                 std::max(std::abs(initial.bias_rad_per_s), 1e-12), 1e-2);
-  // Central differences; forward ones for the density model, whose predictions cost 30x more.
+  // Central differences; forward ones for the density model, whose predictions cost 30x more (levenberg_marquardt.hpp).
   const bool forward = model.diffusion() > 0.0;
   auto jacobian = [&](const Eigen::Vector3d& x, const Eigen::VectorXd& at_x) {
+    std::array<double, 3> h{};
+    for (int j = 0; j < 3; ++j) h[static_cast<std::size_t>(j)] = 1e-4 * std::max(std::abs(x[j]), typical[j]);
+    auto predict = [&](const Eigen::Vector3d& v, Eigen::VectorXd& out) {
+      out = eval(v);
+      return true;
+    };
     Eigen::MatrixXd jac(n, 3);
-    for (int j = 0; j < 3; ++j) {
-      const double h = 1e-4 * std::max(std::abs(x[j]), typical[j]);
-      Eigen::Vector3d xp = x;
-      Eigen::Vector3d xm = x;
-      xp[j] += h;
-      xm[j] -= h;
-      jac.col(j) = forward ? Eigen::VectorXd((eval(xp) - at_x) / h) : Eigen::VectorXd((eval(xp) - eval(xm)) / (2.0 * h));
-    }
+    lm::jacobian<3>(predict, x, h, forward ? &at_x : nullptr, jac);
     return jac;
   };
 
@@ -86,9 +88,7 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
     const Eigen::Vector3d jtr = jac.transpose() * wt.asDiagonal() * res;
     bool improved = false;
     for (int tries = 0; tries < 16 && !improved; ++tries) {
-      Eigen::Matrix3d a = jtj;
-      a.diagonal() *= 1.0 + lambda;
-      const Eigen::Vector3d step = a.ldlt().solve(jtr);
+      const Eigen::Vector3d step = lm::damped_step<3>(jtj, jtr, lambda);
       const Eigen::Vector3d xo = x;
       Eigen::Vector3d xn = x + step;
       xn[2] = std::clamp(xn[2], w.initial_ramp_rad - w.initial_ramp_span_rad, w.initial_ramp_rad + w.initial_ramp_span_rad);
