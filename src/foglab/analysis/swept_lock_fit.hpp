@@ -27,9 +27,11 @@
 // block of length D, floored by the sample noise), then, refitted, 1 / (their residual rms)^2. Only these blocks
 // move the scale-factor error: in the window it would absorb the model's phase error of the sawtooth after the
 // exit, so the window is held at the eps of each stage's start.
-// The fit is Levenberg-Marquardt (numerical Jacobian; log h and log T), the window grown from its first eighth to
-// its end (continuation: the phase of later resets has many minima); its covariance is (J^T J)^-1 times the
-// residual variance per degree of freedom.
+// The fit is Levenberg-Marquardt (levenberg_marquardt.hpp: numerical Jacobian, Marquardt's step; log h and log T),
+// the window grown from its first eighth to its end (continuation: the phase of later resets has many minima); its
+// covariance is (J^T J)^-1 times the residual variance per degree of freedom, inverted in correlation form so that it
+// does not depend on the log's units. It assumes independent residuals: on noisy sweeps its sigmas are too small
+// (tests/procedures/log_analysis_test.cpp, the disabled coverage test; issue 14).
 #pragma once
 
 #include <array>
