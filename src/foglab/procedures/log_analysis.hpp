@@ -80,7 +80,7 @@ struct ZeroOutputResult {
     v("plateau_se_deg_per_h", plateau_se_rad_per_s, {.doc = "plateau standard error", .scale = r, .unit = "deg/h"});
     v("sweep_rate_deg_per_h_per_s", sweep_rate_rad_per_s2, {.doc = "sweep rate", .scale = r, .unit = "(deg/h)/s"});
     v("blocks", blocks, {.doc = "flat blocks"});
-    v("z", z, {.doc = "flat within (standard errors)", .summary = true});
+    v("z", z, {.doc = "seed run flat within (standard errors)"});
     if (k_from_plateau) v("k_from_plateau", *k_from_plateau, {.doc = "k from the plateau"});
   }
 };
