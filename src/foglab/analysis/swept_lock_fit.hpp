@@ -1,5 +1,5 @@
 // The exact slow-time model of a linear-crosstalk loop under a swept input (PHYSICS.md sections 3 and 5), written
-// in rate units so that a log alone determines it. With u = k R / K_s (the crosstalk error as a rate),
+// in rate units (rad/s) so that a log alone determines it. With u = k R / K_s (the crosstalk error as a rate),
 // h = 2 pi k / K_s (the rate of one full ramp span of error) and T = tau / k, the loop tau dR/dt = -(phi_s + k R)
 // becomes
 //   du/dt = -(Omega_in(t) + u) / T,   Omega_in = applied(t) + bias,   output = (1 + eps) (Omega_in + u)
@@ -27,19 +27,30 @@
 // block of length D, floored by the sample noise), then, refitted, 1 / (their residual rms)^2. Only these blocks
 // move the scale-factor error: in the window it would absorb the model's phase error of the sawtooth after the
 // exit, so the window is held at the eps of each stage's start.
-// The fit is Levenberg-Marquardt (numerical Jacobian; log h and log T), the window grown from its first eighth to
-// its end (continuation: the phase of later resets has many minima); its covariance is (J^T J)^-1 times the
-// residual variance per degree of freedom.
+// The fit is Levenberg-Marquardt (levenberg_marquardt.hpp: numerical Jacobian, Marquardt's step; log h and log T),
+// the window grown from its first eighth to its end (continuation: the phase of later resets has many minima); its
+// covariance is (J^T J)^-1 times the residual variance per degree of freedom, inverted in correlation form so that it
+// does not depend on the log's units. It assumes independent residuals: on noisy sweeps its sigmas are too small
+// (tests/procedures/log_analysis_test.cpp, the disabled coverage test; issue 14).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <utility>
 #include <vector>
+
+#include "foglab/core/enum_names.hpp"
 
 namespace foglab {
 
 enum class LockArchitecture { kBipolar, kCentered, kWrap };
+inline constexpr std::array kLockArchitectureNames{
+    std::pair{std::string_view("wrap"), LockArchitecture::kWrap},
+    std::pair{std::string_view("centered"), LockArchitecture::kCentered},
+    std::pair{std::string_view("bipolar"), LockArchitecture::kBipolar}};
+constexpr EnumNames<LockArchitecture> enum_names(LockArchitecture) { return kLockArchitectureNames; }
 
 // The fit evaluates the model at most kStepsPerSample integration steps per sample of its window (a lock's entry
 // and exit need a few; a record with many resets per sample is no sweep through a band); a single evaluation of a
@@ -48,9 +59,9 @@ inline constexpr long kStepsPerSample = 256;
 inline constexpr long kMaxModelSteps = 100'000'000;
 
 struct SweptLockParams {
-  double bias = 0.0;             // rate units of the log (deg/h in the CLI)
+  double bias_rad_per_s = 0.0;   // b: Omega_in = applied + b
   double scale_error = 0.0;      // eps
-  double span = 1.0;             // h
+  double span_rad_per_s = 1.0;   // h
   double time_constant_s = 1.0;  // T = tau / k
   double start_time_s = 0.0;     // t_r, when the model starts after a reset
 };
@@ -79,7 +90,7 @@ std::size_t find_sweep_end(std::span<const double> output, std::size_t lock_last
 
 // The steady-state mean output at constant Omega_in (before 1 + eps) and its reset period; nullopt when locked.
 struct SteadyState {
-  double output = 0.0;
+  double output_rad_per_s = 0.0;
   double period_s = 0.0;
 };
 std::optional<SteadyState> steady_state(double omega_in, double span, double time_constant_s, LockArchitecture arch);
@@ -87,9 +98,9 @@ std::optional<SteadyState> steady_state(double omega_in, double span, double tim
 struct SweptLockFit {
   SweptLockParams value;
   SweptLockParams sigma;
-  double lower = 0.0, upper = 0.0, lower_sigma = 0.0, upper_sigma = 0.0;
-  double half_width = 0.0, half_width_sigma = 0.0;
-  double residual_rms = 0.0;
+  double lower_rad_per_s = 0.0, upper_rad_per_s = 0.0, lower_sigma_rad_per_s = 0.0, upper_sigma_rad_per_s = 0.0;
+  double half_width_rad_per_s = 0.0, half_width_sigma_rad_per_s = 0.0;
+  double residual_rms_rad_per_s = 0.0;
   SweepStart start;
   std::size_t end = 0;
   std::size_t samples_fitted = 0;
