@@ -15,7 +15,11 @@
 // structs with a visit() of their own (objects; a vector of them is an array of objects).
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include "foglab/core/constants.hpp"
 
@@ -28,5 +32,28 @@ struct ResultField {
   bool summary = false;        // one of the lines of the text summary
   int digits = 6;              // significant digits in the text summary
 };
+
+// What the writers dispatch on: optionals, sequences (vector, array) and nested results (anything with a visit()).
+namespace result_traits {
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+template <class T>
+struct IsSequence : std::false_type {};
+template <class T, class A>
+struct IsSequence<std::vector<T, A>> : std::true_type {};
+template <class T, std::size_t N>
+struct IsSequence<std::array<T, N>> : std::true_type {};
+
+struct Probe {
+  template <class U>
+  void operator()(std::string_view, const U&, const ResultField&) {}
+};
+template <class T>
+concept Visitable = requires(const T& t, Probe& p) { t.visit(p); };
+
+}  // namespace result_traits
 
 }  // namespace foglab

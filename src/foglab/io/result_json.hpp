@@ -23,23 +23,9 @@ nlohmann::ordered_json to_json(const T& result);
 
 namespace result_json_detail {
 
-template <class T>
-struct IsOptional : std::false_type {};
-template <class T>
-struct IsOptional<std::optional<T>> : std::true_type {};
-template <class T>
-struct IsSequence : std::false_type {};
-template <class T, class A>
-struct IsSequence<std::vector<T, A>> : std::true_type {};
-template <class T, std::size_t N>
-struct IsSequence<std::array<T, N>> : std::true_type {};
-
-struct Probe {
-  template <class U>
-  void operator()(std::string_view, const U&, const ResultField&) {}
-};
-template <class T>
-concept Visitable = requires(const T& t, Probe& p) { t.visit(p); };
+using result_traits::IsOptional;
+using result_traits::IsSequence;
+using result_traits::Visitable;
 
 template <class T>
 nlohmann::ordered_json value_json(const T& value, double scale) {
