@@ -22,7 +22,7 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
                  procedures/board_procedure.cpp procedures/suppression_evaluation.cpp procedures/log_analysis.cpp
                  procedures/constant_rate_run.cpp procedures/injector_sequence.cpp procedures/suppression_comparison.cpp
-                 procedures/board_run.cpp
+                 procedures/board_run.cpp procedures/gyro_info.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # report: the HTML reports. uPlot's JS and CSS (node_modules, installed by `make deps` with npm ci) and the page's own
 # renderer are embedded into a generated .cpp, so the binary needs no file at run time.

@@ -12,7 +12,9 @@
 #include "foglab/core/error.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/quantity.hpp"
+#include "foglab/io/result_json.hpp"
 #include "foglab/loop/drive_block.hpp"
+#include "foglab/procedures/gyro_info.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -27,15 +29,6 @@ void check_finite(const nlohmann::ordered_json& j, const std::string& where) {
     for (std::size_t i = 0; i < j.size(); ++i) check_finite(j[i], where + "[" + std::to_string(i) + "]");
   }
 }
-
-struct JsonWriter {
-  nlohmann::ordered_json* out;
-  template <class T>
-  void operator()(std::string_view key, T& value, const FieldInfo&) {
-    if constexpr (std::is_enum_v<T>) (*out)[std::string(key)] = std::string(enum_to_name(value));
-    else (*out)[std::string(key)] = value;
-  }
-};
 
 }  // namespace
 
@@ -96,16 +89,6 @@ void print_json(const nlohmann::ordered_json& object) {
   std::cout << object.dump(2) << '\n';
 }
 
-nlohmann::ordered_json config_to_json(GyroConfig config) {
-  nlohmann::ordered_json j;
-  j["name"] = config.name;
-  config.for_each_section([&](auto& section) {
-    nlohmann::ordered_json s = nlohmann::ordered_json::object();
-    JsonWriter w{&s};
-    section.visit(w);
-    j[std::string(std::remove_reference_t<decltype(section)>::kSection)] = s;
-  });
-  return j;
-}
+nlohmann::ordered_json config_to_json(const GyroConfig& config) { return to_json(ConfigView{config}); }
 
 }  // namespace foglab::cli

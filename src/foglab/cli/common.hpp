@@ -71,6 +71,6 @@ void print_result(const CommonOptions& options, const nlohmann::ordered_json& js
 }
 
 // The configuration as JSON, section by section, through the parameter visitors.
-nlohmann::ordered_json config_to_json(GyroConfig config);
+nlohmann::ordered_json config_to_json(const GyroConfig& config);
 
 }  // namespace foglab::cli

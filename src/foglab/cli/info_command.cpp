@@ -11,7 +11,8 @@
 #include "foglab/cli/common.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
-#include "foglab/loop/lock_theory.hpp"
+#include "foglab/io/result_json.hpp"
+#include "foglab/procedures/gyro_info.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -29,39 +30,8 @@ struct TextWriter {
   }
 };
 
-nlohmann::ordered_json info_json(const GyroConfig& config) {
-  const DerivedQuantities d = derive(config);
-  nlohmann::ordered_json j;
-  j["name"] = config.name;
-  j["tau_s"] = d.tau_s;
-  j["eigen_frequency_hz"] = d.eigen_frequency_hz;
-  j["sagnac_scale_s"] = d.sagnac_scale_s;
-  j["lsb_phase_rad"] = d.lsb_phase_rad;
-  j["lsb_rate_deg_per_h"] = d.lsb_rate_deg_per_h;
-  j["lsb_per_tau_per_deg_per_h"] = d.lsb_per_tau_per_deg_per_h;
-  j["reset_frequency_hz_per_deg_per_h"] = d.reset_frequency_hz_per_deg_per_h;
-  j["earth_rate_horizontal_deg_per_h"] = d.earth_rate_horizontal_deg_per_h;
-  j["earth_rate_input_deg_per_h"] = d.earth_rate_input_deg_per_h;
-  j["max_rate_deg_per_s"] = d.max_rate_deg_per_s;
-  j["steps_per_output"] = d.steps_per_output;
-  if (auto band = lock_interval_rate_rad_per_s(config)) {
-    const double lo = rad_per_s_to_deg_per_h(band->lower_rad);
-    const double hi = rad_per_s_to_deg_per_h(band->upper_rad);
-    j["dead_band_theory_deg_per_h"] = {lo, hi};
-    j["dead_band_theory_applied_deg_per_h"] = {lo - d.earth_rate_input_deg_per_h, hi - d.earth_rate_input_deg_per_h};
-    const auto phase = lock_interval_phase(config);
-    j["dead_band_theory_lsb_per_tau"] = {phase->lower_rad / d.lsb_phase_rad, phase->upper_rad / d.lsb_phase_rad};
-  } else {
-    j["dead_band_theory_deg_per_h"] = nullptr;
-    j["dead_band_theory_applied_deg_per_h"] = nullptr;
-    j["dead_band_theory_lsb_per_tau"] = nullptr;
-  }
-  j["config"] = config_to_json(config);
-  return j;
-}
-
 std::string info_text(GyroConfig config) {
-  const nlohmann::ordered_json j = info_json(config);
+  const nlohmann::ordered_json j = to_json(gyro_info(config));
   const DerivedQuantities d = derive(config);
   std::string out = fmt::format("foglab info: {}  ({})\n\nDerived quantities\n", config.name, config.source_file);
   auto row = [&](std::string_view name, std::string value, std::string_view unit) {
@@ -106,7 +76,7 @@ Command register_info(CLI::App& root) {
   add_gyro_options(*app, *options);
   return {app, [options] {
             const GyroConfig config = load_gyro(*options);
-            if (options->json) print_json(info_json(config));
+            if (options->json) print_json(to_json(gyro_info(config)));
             else std::cout << info_text(config);
             return 0;
           }};
