@@ -147,7 +147,8 @@ TEST(BoardEngine, LockedCoupledBoardSitsAtTheStationaryPointWithAsynchronousCloc
 TEST(BoardEngine, OpenLoopErrorIsTheHeldDacThroughTheMatrix) {
   const Matrix3 k{{{2e-4, 6e-5, -3e-5}, {-4e-5, 1.5e-4, 5e-5}, {7e-5, 2e-5, 2.5e-4}}};
   const BoardConfig b = make_board(k, {2200.0, 1000.0, 1700.0});
-  BoardEngine e(b, constant_rates({0.0, 0.0, 0.0}), {.include_earth_rate = false, .open_loop = true});
+  BoardEngine e(b, constant_rates({0.0, 0.0, 0.0}),
+                {.include_earth_rate = false, .injection = std::nullopt, .open_loop = true});
   const std::array<std::int64_t, 3> codes{1000, -70000, 25000};
   for (int i = 0; i < 3; ++i) e.hold_code(i, codes[static_cast<std::size_t>(i)]);
   e.clear_error_sums();
@@ -180,7 +181,8 @@ TEST(BoardEngine, APairTableAddsItsCurveOfTheOtherDacsPhase) {
   CrosstalkParams table_model;
   table_model.model = CrosstalkModel::kTable;
   const double lsb = kTwoPi / std::ldexp(1.0, 18);
-  BoardEngine e(b, constant_rates({0.0, 0.0, 0.0}), {.include_earth_rate = false, .open_loop = true});
+  BoardEngine e(b, constant_rates({0.0, 0.0, 0.0}),
+                {.include_earth_rate = false, .injection = std::nullopt, .open_loop = true});
   for (const std::int64_t code : {-200000, -1000, 0, 777, 131071, 250000}) {
     e.hold_code(1, code);
     e.clear_error_sums();

@@ -251,9 +251,7 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
 
 BoardConfig load_board_config(const std::string& path) {
   const std::string text = read_bounded_file(path, "board file", kMaxConfigFileBytes);
-  std::string base = std::filesystem::path(path).parent_path().string();
-  if (base.empty()) base = ".";
-  return parse_board_config(text, path, base);
+  return parse_board_config(text, path, folder_of(path));
 }
 
 }  // namespace foglab

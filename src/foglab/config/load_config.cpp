@@ -221,9 +221,7 @@ GyroConfig parse_gyro_config(std::string_view toml_text, const std::string& sour
 
 GyroConfig load_gyro_config(const std::string& path) {
   const std::string text = read_bounded_file(path, "config file", kMaxConfigFileBytes);
-  std::string base = std::filesystem::path(path).parent_path().string();
-  if (base.empty()) base = ".";
-  return parse_gyro_config(text, path, base);
+  return parse_gyro_config(text, path, folder_of(path));
 }
 
 }  // namespace foglab

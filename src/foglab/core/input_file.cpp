@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -85,6 +86,12 @@ std::string read_bounded_file(const std::string& path, std::string_view what, st
   if (got > max_bytes) throw too_large();
   text.resize(got);
   return text;
+}
+
+// A new string rather than `s = "."` on an existing one: gcc 12 reports a false -Wrestrict in that assignment.
+std::string folder_of(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? std::string(".") : parent.string();
 }
 
 std::string byte_size_text(std::size_t bytes) {

@@ -32,6 +32,10 @@ RegularFile open_regular_file(const std::string& path, std::string_view what);
 // when exceeded). At most max_bytes + 1 bytes are ever read, whatever the file grows to meanwhile.
 std::string read_bounded_file(const std::string& path, std::string_view what, std::size_t max_bytes);
 
+// The folder that relative paths written inside the file at `path` resolve against: its parent folder, "." for a bare
+// file name.
+std::string folder_of(const std::string& path);
+
 // "1 MiB", "64 MiB", "1000 bytes": a byte limit for messages.
 std::string byte_size_text(std::size_t bytes);
 
