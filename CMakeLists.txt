@@ -1,6 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
 project(foglab VERSION 0.1.0 DESCRIPTION "Digital closed-loop fiber-optic gyroscope laboratory" LANGUAGES CXX)
 
+# OFF: the library layers alone, built and installed without node_modules: no report layer, no CLI, no tests or
+# benches that need them (docs/library.md).
+option(FOGLAB_BUILD_REPORT "Build the HTML report layer and the foglab CLI (needs node_modules: make deps)" ON)
 option(FOGLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FOGLAB_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(FOGLAB_WERROR "Treat warnings as errors" OFF)
@@ -13,7 +16,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
+if(FOGLAB_BUILD_REPORT)
+  find_package(CLI11 REQUIRED)
+endif()
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Boost REQUIRED)
@@ -28,9 +33,11 @@ if(FOGLAB_FUZZ)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(FoglabTargets)
 
 add_subdirectory(src/foglab)
+include(FoglabInstall)
 
 if(FOGLAB_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,10 @@
 # All benchmarks in one executable: `make bench` runs it.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foglab_without_report(bench_sources ${bench_sources})
 add_executable(foglab_bench ${bench_sources})
 target_link_libraries(foglab_bench PRIVATE foglab::loop benchmark::benchmark benchmark::benchmark_main)
 foglab_target_options(foglab_bench)
-target_link_libraries(foglab_bench PRIVATE foglab::analysis foglab::io foglab::report fmt::fmt)
+target_link_libraries(foglab_bench PRIVATE foglab::analysis foglab::io fmt::fmt)
+if(FOGLAB_BUILD_REPORT)
+  target_link_libraries(foglab_bench PRIVATE foglab::report)
+endif()

@@ -13,7 +13,6 @@ foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/line_source.cpp io/log_reader.cpp io/delimited_log_reader.cpp io/json_lines_log_reader.cpp
                  io/npy_log_reader.cpp io/timestamp_check.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/allan_analysis.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/integrated_angle.cpp
                  analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
@@ -24,6 +23,11 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/constant_rate_run.cpp procedures/injector_sequence.cpp procedures/suppression_comparison.cpp
                  procedures/board_run.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
+# The layers above are the library, which needs no node_modules. FOGLAB_BUILD_REPORT=OFF stops here: no report layer,
+# no CLI.
+if(NOT FOGLAB_BUILD_REPORT)
+  return()
+endif()
 # report: the HTML reports. uPlot's JS and CSS (node_modules, installed by `make deps` with npm ci) and the page's own
 # renderer are embedded into a generated .cpp, so the binary needs no file at run time.
 set(FOGLAB_UPLOT_DIST ${PROJECT_SOURCE_DIR}/node_modules/uplot/dist)
@@ -51,6 +55,9 @@ foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulat
                  cli/suppression_command.cpp cli/progress.cpp cli/report_options.cpp cli/parse_entry.cpp
                  cli/option_checks.cpp cli/run_time_estimate.cpp
                  DEPS foglab::loop foglab::io foglab::analysis foglab::procedures foglab::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+# cli_lib is the CLI's option parsing and printing, for the foglab executable and its tests: not installed or exported
+# (docs/library.md). A program that uses foglab calls the layers.
+foglab_keep_internal(cli_lib)
 
 add_executable(foglab cli/main.cpp)
 target_link_libraries(foglab PRIVATE foglab::cli_lib)
