@@ -15,6 +15,18 @@ if(FOGLAB_BUILD_REPORT)
   foglab_add_test(report DEPS foglab::report)
   include(report/browser_tests.cmake)
 endif()
+# The installed package as another project uses it (docs/library.md; ctest label `package`): cmake --install into a
+# fresh prefix under the build folder, then tests/consumer configured with find_package(foglab), built and run.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+add_test(NAME package.consumer
+         COMMAND ${CMAKE_COMMAND} -DFOGLAB_BUILD_DIR=${PROJECT_BINARY_DIR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DGYRO_CONFIG=${PROJECT_SOURCE_DIR}/examples/chen2020.toml
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}"
+                 "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/FoglabPackageTest.cmake)
+set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300)
 # The 24 h soak (issue 11): `make soak`, not part of ctest.
 add_executable(foglab_soak soak/phase_engine_soak.cpp)
 target_link_libraries(foglab_soak PRIVATE foglab::loop GTest::gtest_main)
