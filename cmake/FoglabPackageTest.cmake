@@ -16,12 +16,18 @@ execute_process(COMMAND mktemp -d ${FOGLAB_BUILD_DIR}/package-test.XXXXXX OUTPUT
 set(prefix ${work}/prefix)
 
 # run(WHAT command...): runs the command, quiet unless it fails; then prints its output and stops the test.
+# run_shown(WHAT command...): the same, its output printed in any case.
 function(run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "package test: ${what} failed (${status}); its files are kept in ${work}\n${out}")
   endif()
   message(STATUS "package test: ${what}: ok")
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+function(run_shown what)
+  run("${what}" ${ARGN})
+  message(STATUS "${out}")
 endfunction()
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${FOGLAB_BUILD_DIR} --prefix ${prefix} --config ${BUILD_TYPE})
@@ -37,5 +43,5 @@ endif()
 # Paths relative to the new folder (and no cwd in the hash) let ccache reuse the consumer's object across runs.
 run("building tests/consumer" ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${work} CCACHE_NOHASHDIR=1
     ${CMAKE_COMMAND} --build ${work}/build --config ${BUILD_TYPE})
-run("foglab_consumer ${GYRO_CONFIG}" ${work}/build/foglab_consumer ${GYRO_CONFIG})
+run_shown("foglab_consumer ${GYRO_CONFIG}" ${work}/build/foglab_consumer ${GYRO_CONFIG})
 file(REMOVE_RECURSE ${work})

@@ -20,10 +20,10 @@ namespace {
 
 int failures = 0;
 
-// The same quantity computed by foglab and here: the formulas agree to rounding.
-void expect_close(const char* what, double foglab_value, double by_hand, double relative_tolerance = 1e-12) {
-  const bool ok = std::abs(foglab_value - by_hand) <= relative_tolerance * std::abs(by_hand);
-  std::printf("%s %s: foglab %.10g, by hand %.10g\n", ok ? "ok  " : "FAIL", what, foglab_value, by_hand);
+// `value` (foglab's, unless said otherwise) against `expected`; foglab's and the formulas here agree to rounding.
+void expect_close(const char* what, double value, double expected, double relative_tolerance = 1e-12) {
+  const bool ok = std::abs(value - expected) <= relative_tolerance * std::abs(expected);
+  std::printf("%s %s: %.10g, expected %.10g\n", ok ? "ok  " : "FAIL", what, value, expected);
   if (!ok) ++failures;
 }
 
@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
     const double lsb_rate_deg_per_h =
         lambda_m * kSpeedOfLight_m_per_s / (length_m * diameter_m * codes) * kDegPerHPerRadPerS;
     expect_close("Omega_LSB (deg/h)", derived.lsb_rate_deg_per_h, lsb_rate_deg_per_h);
-    if (config.name == "chen2020") expect_close("Omega_LSB, the paper's value (deg/h)", lsb_rate_deg_per_h, 11.08, 5e-4);
+    const bool papers_gyro = config.name == "chen2020";
+    if (papers_gyro) expect_close("Omega_LSB by hand, the paper's 11.08 (deg/h)", lsb_rate_deg_per_h, 11.08, 5e-4);
 
     const double sagnac_scale_s = 2.0 * kPi * length_m * diameter_m / (lambda_m * kSpeedOfLight_m_per_s);
     expect_close("K_s (s)", derived.sagnac_scale_s, sagnac_scale_s);
@@ -73,6 +74,9 @@ int main(int argc, char** argv) {
                  -edge_rad / sagnac_scale_s * kDegPerHPerRadPerS);
     expect_close("dead band upper edge (deg/h)", rate->upper_rad * kDegPerHPerRadPerS,
                  edge_rad / sagnac_scale_s * kDegPerHPerRadPerS);
+    // The paper's turntable band, +-0.058 deg/h, is what its k = 1.6e-7 was chosen for (PHYSICS.md section 5).
+    if (papers_gyro) expect_close("dead band half-width, the paper's 0.058 (deg/h)",
+                                  rate->upper_rad * kDegPerHPerRadPerS, 0.058, 0.01);
 
     // Inside the band the loop measures nothing; at twice the edge (x = 1/2) it measures 2 pi k / ln 2.
     expect_close("measured phase at half the edge (rad)", foglab::measured_phase_rad(config, 0.5 * edge_rad), 0.0,
