@@ -2,6 +2,9 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# WERROR=ON: warnings are errors (-DFOGLAB_WERROR=ON). CI sets it (.ci/run); a local build stays lenient by default, so
+# a newer compiler's new warnings do not stop it. Always passed, so the value never sticks in a build folder's cache.
+WERROR ?= OFF
 # ccache (installed by scripts/install-deps) with paths relative to the checkout, so that another clone of the same
 # sources (CI's) reuses the objects of earlier builds on the machine.
 export CCACHE_BASEDIR := $(CURDIR)
@@ -23,7 +26,7 @@ deps:
 	@bash scripts/install-deps
 
 configure: deps
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) $(CMAKE_FLAGS) >/dev/null
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DFOGLAB_WERROR=$(WERROR) $(LAUNCHER) $(CMAKE_FLAGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
@@ -41,7 +44,8 @@ run: build
 	@bash scripts/run-flagship $(BUILD_DIR)/foglab
 
 sanitize: deps
-	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DFOGLAB_BUILD_BENCH=OFF $(LAUNCHER) \
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DFOGLAB_BUILD_BENCH=OFF -DFOGLAB_WERROR=$(WERROR) \
+	  $(LAUNCHER) \
 	  "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
 	  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
 	  $(CMAKE_FLAGS) >/dev/null
