@@ -27,7 +27,7 @@ function(run what)
 endfunction()
 function(run_shown what)
   run("${what}" ${ARGN})
-  message(STATUS "${out}")
+  message("${out}")
 endfunction()
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${FOGLAB_BUILD_DIR} --prefix ${prefix} --config ${BUILD_TYPE})

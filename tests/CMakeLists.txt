@@ -19,7 +19,7 @@ endif()
 # fresh prefix under the build folder, then tests/consumer configured with find_package(foglab), built and run.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 add_test(NAME package.consumer
-         COMMAND ${CMAKE_COMMAND} -DFOGLAB_BUILD_DIR=${PROJECT_BINARY_DIR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+         COMMAND ${CMAKE_COMMAND} -DFOGLAB_BUILD_DIR=${PROJECT_BINARY_DIR} -DBUILD_TYPE=$<CONFIG>
                  -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DGYRO_CONFIG=${PROJECT_SOURCE_DIR}/examples/chen2020.toml
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
