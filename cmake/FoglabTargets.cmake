@@ -45,12 +45,14 @@ endfunction()
 
 # foglab_without_report(VAR a.cpp ...): the sources that build without the report layer and the CLI. With
 # FOGLAB_BUILD_REPORT=OFF a test or bench that includes a foglab/report/ or foglab/cli/ header, or runs the CLI
-# (FOGLAB_CLI, support/run_cli.hpp, support/cli_fixture.hpp), is left out; with it ON every source is kept.
+# (FOGLAB_CLI, support/run_cli.hpp, support/cli_fixture.hpp), is left out; with it ON every source is kept. Reading
+# a source makes it a configure dependency, so an edit that changes the answer reconfigures.
 function(foglab_without_report var)
   set(kept ${ARGN})
   if(NOT FOGLAB_BUILD_REPORT)
     set(kept "")
     foreach(source ${ARGN})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
       file(STRINGS ${source} needs LIMIT_COUNT 1
            REGEX "FOGLAB_CLI|support/(run_cli|cli_fixture)\\.hpp|foglab/(report|cli)/")
       if(NOT needs)
