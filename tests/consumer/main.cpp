@@ -14,7 +14,10 @@
 
 #include "foglab/config/derived.hpp"
 #include "foglab/config/load_config.hpp"
+#include "foglab/core/constants.hpp"
+#include "foglab/io/result_json.hpp"
 #include "foglab/loop/lock_theory.hpp"
+#include "foglab/procedures/deadband_procedure.hpp"
 
 namespace {
 
@@ -83,6 +86,25 @@ int main(int argc, char** argv) {
                  0.0);
     expect_close("measured phase at twice the edge (rad)", foglab::measured_phase_rad(config, 2.0 * edge_rad),
                  edge_rad / std::log(2.0), 1e-9);
+
+    // The library API of README "The library API": the injected self-test on this gyro with k = 1e-4 (tau/k =
+    // 0.11 s, a band of +-36 deg/h on the paper's gyro), swept over +-2.5 half widths at 10 (deg/h)/s: the fitted
+    // half width is the closed form's 2 pi k / K_s (the swept-loop fit removes the sweep's lag), and the JSON
+    // writer gives the command's half_width_deg_per_h.
+    foglab::GyroConfig fast = config;
+    fast.crosstalk.k = 1e-4;
+    fast.loop.output_rate_hz = 4000.0;
+    const double half_rad_per_s = 2.0 * kPi * fast.crosstalk.k / sagnac_scale_s;
+    foglab::DeadbandOptions options;
+    options.method = foglab::DeadbandMethod::kInjected;
+    options.from_rad_per_s = -2.5 * half_rad_per_s;
+    options.to_rad_per_s = 2.5 * half_rad_per_s;
+    options.sweep_rate_rad_per_s2 = foglab::deg_per_h_to_rad_per_s(10.0);
+    const foglab::DeadbandResult r = foglab::run_deadband(fast, options);
+    expect_close("run_deadband half width (deg/h)", foglab::rad_per_s_to_deg_per_h(r.half_width_rad_per_s()),
+                 half_rad_per_s * kDegPerHPerRadPerS, 0.01);
+    expect_close("to_json(result) half_width_deg_per_h", foglab::to_json(r)["half_width_deg_per_h"].get<double>(),
+                 foglab::rad_per_s_to_deg_per_h(r.half_width_rad_per_s()), 1e-15);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "foglab_consumer: %s\n", e.what());
     return 2;
