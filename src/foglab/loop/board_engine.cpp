@@ -18,19 +18,15 @@ std::size_t BoardEngine::idx(int axis) {
 BoardEngine::Axis::Axis(const GyroConfig& c)
     : derived(derive(c)),
       noise(static_cast<std::uint64_t>(c.noise.seed), /*stream_id=*/1),
-      ramp(make_ramp_accumulator(c.loop.ramp_reset, c.loop.ramp_bits)),
-      dac({c.loop.ramp_bits}),
-      integrator({c.loop.gain}),
+      loop(make_phase_loop(c)),
       lsb_units(std::int64_t{1} << (kPhaseBits - c.loop.ramp_bits)),
       rate(kBlock, 0.0),
       noise_scratch(kBlock, 0.0),
-      drive(kBlock, 0) {
-  dac.reset(0);
-}
+      drive(kBlock, 0) {}
 
 BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBoardAxes> applied,
                          BoardEngineOptions options)
-    :       open_loop_(options.open_loop),
+    : open_loop_(options.open_loop),
       drive_crosstalk_(board.source == CrosstalkSource::kDrive) {
   if (options.injection) {
     const BoardInjection& inj = *options.injection;
@@ -78,21 +74,25 @@ BoardEngine::BoardEngine(const BoardConfig& board, std::array<RateSourcePtr, kBo
   }
   if (target_ >= 0) {
     const GyroConfig& c = board.axes[static_cast<std::size_t>(target_)];
-    const double g = (1.0 + c.injector.gain_error) * (1.0 + c.injector.adder_mismatch);
-    injector_dac_ = InjectorDac(c.loop.ramp_bits);
-    injector_lsb_units_ = std::llrint(g * static_cast<double>(axes_[static_cast<std::size_t>(target_)].lsb_units));
+    injector_ = InjectorPath({.dac_bits = c.loop.ramp_bits,
+                              .gain = (1.0 + c.injector.gain_error) * (1.0 + c.injector.adder_mismatch),
+                              .crosstalk_k = 0.0});
     axes_[static_cast<std::size_t>(source_axis_)].ticks = false;
     axes_[static_cast<std::size_t>(source_axis_)].next_ps = std::numeric_limits<std::int64_t>::max();
   }
 }
 
 double BoardEngine::ramp_phase_rad(int axis) const {
-  return std::visit([](const auto& r) { return r.phase_rad(); }, axes_[idx(axis)].ramp);
+  return std::visit([](const auto& l) { return l.ramp.phase_rad(); }, axes_[idx(axis)].loop);
+}
+
+double BoardEngine::rate_register_rad(int axis) const {
+  return std::visit([](const auto& l) { return units_to_phase(l.integrator.rate); }, axes_[idx(axis)].loop);
 }
 
 double BoardEngine::unwrapped_ramp_rad(int axis) const {
   const Axis& a = axes_[idx(axis)];
-  const std::int64_t r = std::visit([](const auto& x) { return x.ramp; }, a.ramp);
+  const std::int64_t r = std::visit([](const auto& l) { return l.ramp.ramp; }, a.loop);
   return units_to_phase(static_cast<int128>(r) + static_cast<int128>(a.net_resets) * kTwoPiUnits);
 }
 
@@ -100,12 +100,12 @@ void BoardEngine::hold_code(int axis, std::int64_t code) {
   Axis& a = axes_[idx(axis)];
   if (!open_loop_) throw InputError("hold_code: only in the open-loop mode");
   const auto [offset, count] =
-      std::visit([](const auto& r) { return std::pair{r.code_offset(), r.code_count()}; }, a.ramp);
+      std::visit([](const auto& l) { return std::pair{l.ramp.code_offset(), l.ramp.code_count()}; }, a.loop);
   if (code < -offset || code >= count - offset) {
     throw InputError("axis " + std::to_string(axis) + ": DAC code " + std::to_string(code) + " is out of its range");
   }
   a.held_code = code;
-  a.dac.reset(code);
+  std::visit([code](auto& l) { l.dac.reset(code); }, a.loop);
   a.visible_code = code;
 }
 
@@ -122,38 +122,35 @@ double BoardEngine::mean_error_rad(int axis) const {
   return units_to_phase(a.error_sum) / static_cast<double>(a.error_count);
 }
 
-std::int64_t BoardEngine::demodulate(std::size_t i) {
+template <class L>
+std::int64_t BoardEngine::demodulate(std::size_t i, L& loop) {
   Axis& a = axes_[i];
   const auto k = static_cast<std::size_t>(a.step % kBlock);
+  const bool target = static_cast<int>(i) == target_;
   if (k == 0) {
     // A new block of the axis's own transit times, as the phase engine's: drive, noise and the injector's rate word.
     fill_drive_block(*a.source, a.drive_input, static_cast<double>(a.step) * a.derived.tau_s, a.noise, a.rate,
                      a.noise_scratch, a.drive);
-    if (static_cast<int>(i) == target_) {
-      double omega = 0.0;
+    if (target) {
       const double centre_s = (static_cast<double>(a.step) + 0.5 * static_cast<double>(kBlock)) * a.derived.tau_s;
-      injected_->sample(centre_s, 0.0, std::span<double>(&omega, 1));
-      injector_.set_rate_word(injector_rate_word(omega / a.derived.lsb_rate_rad_per_s));
+      injector_.set_rate(*injected_, centre_s, a.derived.lsb_rate_rad_per_s);
     }
   }
-  const std::int64_t code = open_loop_ ? a.held_code : std::visit([](const auto& r) { return r.code(); }, a.ramp);
-  std::int64_t d = a.dac.step(code) + a.drive[k];
+  const std::int64_t code = open_loop_ ? a.held_code : loop.code();
+  std::int64_t d = loop.dac_step(code) + a.drive[k];
   std::int64_t xt_code = code;
-  if (static_cast<int>(i) == target_) {
+  if (target) {
     // The staircase of this tau: J_n, its step through the adder seen modulo 2 pi.
-    const std::int64_t st = injector_.step();
-    a.period.injected_steps += st;
-    injector_code_ = static_cast<std::int64_t>(injector_dac_.step(st));
-    const std::int64_t phase = injector_code_ * injector_lsb_units_;
-    d += ((phase - injector_phase_units_ + kPiUnits) & (kTwoPiUnits - 1)) - kPiUnits;
-    injector_phase_units_ = phase;
+    const InjectorPath::Step st = injector_.step();
+    a.period.injected_steps += st.step_lsb;
+    d += st.error_units;
     Axis& src = axes_[static_cast<std::size_t>(source_axis_)];
     if (drive_crosstalk_) {
-      xt_code += injector_code_;
+      xt_code += st.code;
       a.visible_code = xt_code;
       src.visible_code = 0;
     } else {
-      src.visible_code = injector_code_;
+      src.visible_code = st.code;
     }
   }
   if (a.self->active) d += a.self->units[static_cast<std::size_t>(xt_code + a.self->offset)];
@@ -166,7 +163,8 @@ std::int64_t BoardEngine::demodulate(std::size_t i) {
   return d;
 }
 
-void BoardEngine::update(std::size_t i, std::int64_t d) {
+template <class L>
+void BoardEngine::update(std::size_t i, std::int64_t d, L& loop) noexcept {
   Axis& a = axes_[i];
   const auto k = static_cast<std::size_t>(a.step % kBlock);
   ++a.step;
@@ -176,39 +174,44 @@ void BoardEngine::update(std::size_t i, std::int64_t d) {
     ++a.error_count;
     return;
   }
-  const std::int64_t s = a.integrator.step(d);
-  const auto [jump, code] = std::visit(
-      [s](auto& r) {
-        const std::int64_t j = r.step(s);
-        return std::pair{j, r.code()};
-      },
-      a.ramp);
-  a.net_resets += jump;
-  a.total_resets += (jump != 0);
-  a.period.sum_s += s;
+  const LoopUpdate u = loop.update(d);
+  a.net_resets += u.jump;
+  a.total_resets += (u.jump != 0);
+  a.period.add(u);
   a.period.steps += 1;
   a.period.sum_input_rad_per_s += a.rate[k];
-  a.period.resets += (jump != 0);
-  a.period.net_resets += jump;
-  a.visible_code = code + (drive_crosstalk_ && static_cast<int>(i) == target_ ? injector_code_ : 0);
+  a.visible_code = loop.code() + (drive_crosstalk_ && static_cast<int>(i) == target_ ? injector_.code() : 0);
+}
+
+template <class L0, class L1, class L2>
+void BoardEngine::run_events(std::size_t axis, std::int64_t target_step, L0& loop0, L1& loop1, L2& loop2) {
+  static_assert(kBoardAxes == 3);
+  std::array<bool, kBoardAxes> due{};
+  std::array<std::int64_t, kBoardAxes> d{};
+  // f(i, loop of axis i) for i = 0, 1, 2 in that order.
+  const auto each = [&](auto&& f) {
+    f(std::size_t{0}, loop0);
+    f(std::size_t{1}, loop1);
+    f(std::size_t{2}, loop2);
+  };
+  while (axes_[axis].step < target_step) {
+    const std::int64_t t = std::min({axes_[0].next_ps, axes_[1].next_ps, axes_[2].next_ps});
+    FOGLAB_CHECK(t < std::numeric_limits<std::int64_t>::max() / 2, "board time beyond the picosecond clock's range");
+    for (std::size_t i = 0; i < kBoardAxes; ++i) due[i] = axes_[i].next_ps == t;
+    // Every axis due now reads the DACs as they are, then all of them update (simultaneous instants).
+    each([&](std::size_t i, auto& loop) {
+      if (due[i]) d[i] = demodulate(i, loop);
+    });
+    each([&](std::size_t i, auto& loop) {
+      if (due[i]) update(i, d[i], loop);
+    });
+    now_ps_ = t;
+  }
 }
 
 void BoardEngine::run_until(std::size_t axis, std::int64_t target_step) {
-  std::array<std::size_t, kBoardAxes> due{};
-  std::array<std::int64_t, kBoardAxes> d{};
-  while (axes_[axis].step < target_step) {
-    static_assert(kBoardAxes == 3);
-    const std::int64_t t = std::min({axes_[0].next_ps, axes_[1].next_ps, axes_[2].next_ps});
-    FOGLAB_CHECK(t < std::numeric_limits<std::int64_t>::max() / 2, "board time beyond the picosecond clock's range");
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < axes_.size(); ++i) {
-      if (axes_[i].next_ps == t) due[n++] = i;
-    }
-    // Every axis due now reads the DACs as they are, then all of them update (simultaneous instants).
-    for (std::size_t m = 0; m < n; ++m) d[m] = demodulate(due[m]);
-    for (std::size_t m = 0; m < n; ++m) update(due[m], d[m]);
-    now_ps_ = t;
-  }
+  std::visit([&](auto&... loops) { run_events(axis, target_step, loops...); }, axes_[0].loop, axes_[1].loop,
+             axes_[2].loop);
 }
 
 void BoardEngine::advance(int axis, std::int64_t steps) {

@@ -23,6 +23,9 @@
 //    own drive is 0.
 //  - open loop: no loop runs; each DAC holds the code set by hold_code(), and each axis averages its demodulated
 //    error d_i (in rad) for mean_error_rad(): the board's e_i(R_0, R_1, R_2) plus the input and the noise.
+// Each axis's loop is the phase engine's step (loop/phase_loop.hpp: dac_step() at the demodulation, update() after
+// it) and the injection the phase engine's injector path (loop/injector_path.hpp, without the injector DAC's own
+// crosstalk). The three axes' architectures are resolved once per run_until(), not per step.
 // Output per axis: the phase engine's OutputPeriod; a period runs until next_output(axis) asks for it (a period
 // whose samples nobody asked for keeps accumulating).
 #pragma once
@@ -36,14 +39,12 @@
 #include "foglab/config/board_config.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/rng.hpp"
-#include "foglab/loop/dac_step.hpp"
 #include "foglab/loop/drive_block.hpp"
+#include "foglab/loop/injector_path.hpp"
 #include "foglab/loop/output_period.hpp"
-#include "foglab/loop/ramp.hpp"
-#include "foglab/loop/rate_integrator.hpp"
+#include "foglab/loop/phase_loop.hpp"
 #include "foglab/plant/crosstalk_code_table.hpp"
 #include "foglab/stimulus/rate_source.hpp"
-#include "foglab/stimulus/sigma_delta_injector.hpp"
 
 namespace foglab {
 
@@ -80,7 +81,7 @@ class BoardEngine {
   double time_s() const { return static_cast<double>(now_ps_) * 1e-12; }
   const DerivedQuantities& derived(int axis) const { return axes_[idx(axis)].derived; }
   double ramp_phase_rad(int axis) const;
-  double rate_register_rad(int axis) const { return units_to_phase(axes_[idx(axis)].integrator.rate); }
+  double rate_register_rad(int axis) const;
   double unwrapped_ramp_rad(int axis) const;
   std::int64_t total_resets(int axis) const { return axes_[idx(axis)].total_resets; }
   double dac_phase_rad(int axis) const {
@@ -98,9 +99,7 @@ class BoardEngine {
     std::int64_t tau_ps = 0;
     RateSourcePtr source;
     GaussianStream noise;
-    AnyRampAccumulator ramp;
-    DacStep dac;
-    RateIntegrator integrator;
+    AnyPhaseLoop loop;
     std::shared_ptr<const CrosstalkCodeTable> self;
     std::array<std::int64_t, kBoardAxes> cross_q{};  // round(k_ij 2^48), 0 on the diagonal
     std::int64_t lsb_units = 0;
@@ -132,8 +131,14 @@ class BoardEngine {
   static std::size_t idx(int axis);
   // Runs events until axis `axis` has made `target_step` steps.
   void run_until(std::size_t axis, std::int64_t target_step);
-  std::int64_t demodulate(std::size_t i);
-  void update(std::size_t i, std::int64_t d);
+  // The event loop with the three axes' loops as their own types.
+  template <class L0, class L1, class L2>
+  void run_events(std::size_t axis, std::int64_t target_step, L0& loop0, L1& loop1, L2& loop2);
+  // The demodulation of axis i at its instant (new drive block every kBlock steps: can throw on the input range).
+  template <class L>
+  std::int64_t demodulate(std::size_t i, L& loop);
+  template <class L>
+  void update(std::size_t i, std::int64_t d, L& loop) noexcept;
 
   std::vector<Axis> axes_;  // kBoardAxes of them
   bool open_loop_ = false;
@@ -144,11 +149,7 @@ class BoardEngine {
   int target_ = -1;
   int source_axis_ = -1;
   RateSourcePtr injected_;
-  SigmaDeltaInjector injector_;
-  InjectorDac injector_dac_{15};
-  std::int64_t injector_lsb_units_ = 0;  // g LSB
-  std::int64_t injector_phase_units_ = 0;
-  std::int64_t injector_code_ = 0;
+  InjectorPath injector_{InjectorPath::Params{}};
 };
 
 }  // namespace foglab

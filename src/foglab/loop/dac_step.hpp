@@ -18,9 +18,9 @@ struct DacStep final {
       : params(p), half(std::int64_t{1} << (p.dac_bits - 1)), mask((std::int64_t{1} << p.dac_bits) - 1),
         lsb_units(std::int64_t{1} << (kPhaseBits - p.dac_bits)) {}
 
-  void reset(std::int64_t code) { previous_code = code; }
+  void reset(std::int64_t code) noexcept { previous_code = code; }
 
-  std::int64_t step(std::int64_t code) {
+  std::int64_t step(std::int64_t code) noexcept {
     const std::int64_t delta = ((code - previous_code + half) & mask) - half;
     previous_code = code;
     return delta * lsb_units;

@@ -5,12 +5,14 @@
 // (rate_i = Omega(t0 + i tau) + Omega_earth, rad/s). The noise stream advances by one draw per step.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/config/gyro_config.hpp"
+#include "foglab/core/phase_units.hpp"
 #include "foglab/core/rng.hpp"
 #include "foglab/stimulus/rate_source.hpp"
 
@@ -45,6 +47,32 @@ struct DriveInput {
 // The gyro's drive parameters: its tau and K_s, the earth-rate component of [site]/[mount] (when included) and the
 // white-noise sigma of [noise] in register units per transit time.
 DriveInput drive_input(const GyroConfig& config, const DerivedQuantities& derived, bool include_earth_rate);
+
+// The drive of a block whose input is a straight line in time and noiseless (RateSource::affine), computed per
+// step instead of buffered:
+//   drive_i = base + floor(i slope_q / 2^32),  base = round(phi_s(t0) 2^48 / 2 pi),
+//             slope_q = round(2^32 (phi_s(t0 + tau) - phi_s(t0)) 2^48 / 2 pi)  (register units, 32 fractional bits)
+struct AffineDrive final {
+  // base_units, slope_units: phi_s(t0) and its growth per step, in register units.
+  AffineDrive(double base_units, double slope_units)
+      : base(std::llrint(base_units)), slope_q(std::llrint(slope_units * 0x1.0p32)) {}
+  // drive_i for i = 0, 1, ... in turn (the index is the buffered drive's; here implied by the count of calls).
+  std::int64_t next(std::int64_t) noexcept {
+    const std::int64_t d = base + (accumulator >> 32);
+    accumulator += slope_q;
+    return d;
+  }
+
+  std::int64_t base;
+  std::int64_t slope_q;
+  std::int64_t accumulator = 0;  // i slope_q
+};
+
+// The drive of a block from the buffer fill_drive_block() filled.
+struct BufferedDrive final {
+  std::int64_t next(std::int64_t i) const noexcept { return units[i]; }
+  const std::int64_t* units;
+};
 
 // Fills rate[i] and drive[i] for the block starting at t0 (both spans of the block's length; noise_scratch too);
 // returns the sum of the input rates over the block.

@@ -21,6 +21,25 @@ struct OutputSample {
   std::int64_t net_resets = 0;      // the same with sign (+1: ramp dropped by 2 pi)
 };
 
+// What one loop step did: its feedback step s_{n+1} (register units) and the ramp's reset (+1, -1 or 0).
+struct LoopUpdate {
+  std::int64_t s = 0;
+  std::int64_t jump = 0;
+};
+
+// The sums an output period takes from the loop, over a block of at most 2^11 steps: |s| <= pi = 2^47 (the rate
+// register saturates), so the block's sum of s fits in 64 bits.
+struct LoopTally {
+  std::int64_t sum_s = 0;
+  std::int64_t resets = 0;
+  std::int64_t net_resets = 0;
+  void add(LoopUpdate u) noexcept {
+    sum_s += u.s;
+    resets += (u.jump != 0);
+    net_resets += u.jump;
+  }
+};
+
 struct OutputPeriod final {
   std::int64_t steps = 0;
   int128 sum_s = 0;  // register units
@@ -28,6 +47,18 @@ struct OutputPeriod final {
   std::int64_t resets = 0;
   std::int64_t net_resets = 0;
   std::int64_t injected_steps = 0;  // DAC LSB
+
+  // Adds the loop's sums (the step count is the engine's to add).
+  void add(const LoopTally& t) noexcept {
+    sum_s += t.sum_s;
+    resets += t.resets;
+    net_resets += t.net_resets;
+  }
+  void add(LoopUpdate u) noexcept {
+    sum_s += u.s;
+    resets += (u.jump != 0);
+    net_resets += u.jump;
+  }
 
   // Steps still to run to complete the current period of `per_output` steps (a full period when none has run).
   std::int64_t remaining(std::int64_t per_output) const { return per_output - steps % per_output; }

@@ -20,27 +20,26 @@
 // net ramp travel over the period; time_s is the centre of the period. Initial state: R = s = 0, c = 0.
 // With d replaced by its continuous slow-time limit this is the paper's eq. (2), tau dR/dt + phi_s + e(R) = 0.
 //
-// Variation (reset architecture, crosstalk on/off, noise on/off) is resolved once per block of transit times;
-// the per-step loop has no virtual call and no allocation.
+// One step is the shared loop step (loop/phase_loop.hpp) with the injector's path (loop/injector_path.hpp) and the
+// suppression as a policy (loop/suppression_policy.hpp). Variation (reset architecture, crosstalk on/off, drive
+// buffered or affine, injector on/off, suppression method) is resolved once per block of transit times; the
+// per-step loop has no virtual call, no allocation and no exception.
 #pragma once
 
 #include <cstdint>
 #include <memory>
-#include <variant>
 #include <vector>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/config/gyro_config.hpp"
-#include "foglab/core/rng.hpp"
-#include "foglab/loop/dac_step.hpp"
-#include "foglab/loop/output_period.hpp"
 #include "foglab/core/phase_units.hpp"
-#include "foglab/loop/ramp.hpp"
-#include "foglab/loop/rate_integrator.hpp"
-#include "foglab/loop/suppression.hpp"
+#include "foglab/core/rng.hpp"
+#include "foglab/loop/injector_path.hpp"
+#include "foglab/loop/output_period.hpp"
+#include "foglab/loop/phase_loop.hpp"
+#include "foglab/loop/suppression_policy.hpp"
 #include "foglab/plant/crosstalk_code_table.hpp"
 #include "foglab/stimulus/rate_source.hpp"
-#include "foglab/stimulus/sigma_delta_injector.hpp"
 
 namespace foglab {
 
@@ -54,9 +53,6 @@ struct PhaseEngineOptions {
 
 class PhaseEngine {
  public:
-  using Ramp = std::variant<RampAccumulator<RampReset::kWrap>, RampAccumulator<RampReset::kCentered>,
-                            RampAccumulator<RampReset::kBipolar>>;
-
   PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, PhaseEngineOptions options = {});
 
   // Runs one output period and returns its sample.
@@ -70,7 +66,7 @@ class PhaseEngine {
   const DerivedQuantities& derived() const { return derived_; }
 
   double ramp_phase_rad() const;
-  double rate_register_rad() const { return units_to_phase(integrator_.rate); }
+  double rate_register_rad() const;
   // The ramp without its resets and suppression moves: R + 2 pi (net resets) - (jumps and dither added to R), the
   // integrated feedback phase (sum of s) since the start.
   double unwrapped_ramp_rad() const;
@@ -82,10 +78,9 @@ class PhaseEngine {
 
   void run(std::int64_t steps);
   void check_dither(double max_phi_s_rad) const;
-  // The drive phi_s + w per step comes from drive_buffer_ (kBuffered) or, for an affine noiseless source, from
-  // drive = base + floor(i slope_q / 2^32), with base and slope_q set by run().
-  template <bool kCrosstalk, bool kBuffered, bool kInject, SuppressionKind kS, class R>
-  void kernel(R& ramp, std::int64_t count);
+  // One block of `count` steps: the drive phi_s + w per step from BufferedDrive (drive_buffer_) or AffineDrive.
+  template <bool kCrosstalk, bool kInject, class Drive, class Suppress, class Loop>
+  void kernel(Loop& loop, Drive drive, std::int64_t count) noexcept;
 
   DerivedQuantities derived_;
   RateSourcePtr source_;
@@ -94,29 +89,14 @@ class PhaseEngine {
   double noise_sigma_units_ = 0.0;
   GaussianStream noise_;
 
-  Ramp ramp_;
-  DacStep dac_;
-  RateIntegrator integrator_;
+  AnyPhaseLoop loop_;
   std::shared_ptr<const CrosstalkCodeTable> crosstalk_;  // immutable, shared by copies
 
-  // The injector and its path through the adder.
   RateSourcePtr injected_;
-  SigmaDeltaInjector injector_;
-  InjectorDac injector_dac_;
-  std::int64_t injector_lsb_units_ = 0;        // g LSB, register units
-  std::int64_t injector_phase_units_ = 0;      // g j LSB, the injector's drive phase
-  std::int64_t injector_crosstalk_q_ = 0;      // round(k_inj 2^32)
-  bool drive_crosstalk_ = false;               // e at c + j
+  InjectorPath injector_;
+  bool drive_crosstalk_ = false;  // e at c + j
 
-  // Suppression: the kernel, its state, and the phase it has added to R outside s (for unwrapped_ramp_rad).
-  SuppressionKind suppression_ = SuppressionKind::kNone;
-  PhaseJumper jumper_;
-  bool blank_next_ = false;
-  ZeroMean2Pi zero_mean_;
-  DitherSource dither_;
-  std::int64_t dither_previous_units_ = 0;
-  int128 suppression_units_ = 0;
-  std::vector<std::int64_t> dither_buffer_;
+  SuppressionState suppression_;
 
   std::int64_t step_ = 0;
   std::int64_t total_resets_ = 0;
@@ -124,8 +104,6 @@ class PhaseEngine {
 
   OutputPeriod period_;  // the current output period
 
-  std::int64_t affine_base_units_ = 0;
-  std::int64_t affine_slope_q_ = 0;  // register units per step, 32 fractional bits
   std::vector<double> rate_buffer_;
   std::vector<std::int64_t> drive_buffer_;
   std::vector<double> noise_buffer_;

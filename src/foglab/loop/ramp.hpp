@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <variant>
 
 #include "foglab/config/gyro_config.hpp"
@@ -30,7 +31,7 @@ struct RampAccumulator final {
   void reset() { ramp = 0; }
 
   // Adds the step s (register units) and applies the architecture's reset.
-  std::int64_t step(std::int64_t s) {
+  std::int64_t step(std::int64_t s) noexcept {
     std::int64_t r = ramp + s;
     std::int64_t jump = 0;
     if constexpr (A == RampReset::kWrap) {
@@ -48,7 +49,7 @@ struct RampAccumulator final {
     return jump;
   }
 
-  std::int64_t code() const { return ramp >> shift; }  // arithmetic shift: floor
+  std::int64_t code() const noexcept { return ramp >> shift; }  // arithmetic shift: floor
   std::int64_t code_offset() const {
     if constexpr (A == RampReset::kWrap) return 0;
     else if constexpr (A == RampReset::kCentered) return std::int64_t{1} << (params.dac_bits - 1);
@@ -64,17 +65,26 @@ struct RampAccumulator final {
   std::int64_t ramp = 0;  // R, register units
 };
 
-// Any of the three architectures, chosen once per run and visited once per block.
-using AnyRampAccumulator = std::variant<RampAccumulator<RampReset::kWrap>, RampAccumulator<RampReset::kCentered>,
-                                        RampAccumulator<RampReset::kBipolar>>;
+// A kernel T<A> for each of the three architectures, chosen once per run (make_by_architecture) and visited once
+// per block: the one declaration of that variant.
+template <template <RampReset> class T>
+using ByArchitecture = std::variant<T<RampReset::kWrap>, T<RampReset::kCentered>, T<RampReset::kBipolar>>;
 
-inline AnyRampAccumulator make_ramp_accumulator(RampReset a, int dac_bits) {
+// make(std::integral_constant<RampReset, A>) -> T<A> for the architecture a.
+template <template <RampReset> class T, class F>
+ByArchitecture<T> make_by_architecture(RampReset a, F&& make) {
   switch (a) {
-    case RampReset::kWrap: return RampAccumulator<RampReset::kWrap>({dac_bits});
-    case RampReset::kCentered: return RampAccumulator<RampReset::kCentered>({dac_bits});
+    case RampReset::kWrap: return make(std::integral_constant<RampReset, RampReset::kWrap>{});
+    case RampReset::kCentered: return make(std::integral_constant<RampReset, RampReset::kCentered>{});
     case RampReset::kBipolar: break;
   }
-  return RampAccumulator<RampReset::kBipolar>({dac_bits});
+  return make(std::integral_constant<RampReset, RampReset::kBipolar>{});
+}
+
+using AnyRampAccumulator = ByArchitecture<RampAccumulator>;
+
+inline AnyRampAccumulator make_ramp_accumulator(RampReset a, int dac_bits) {
+  return make_by_architecture<RampAccumulator>(a, [dac_bits](auto arch) { return RampAccumulator<arch()>({dac_bits}); });
 }
 
 // The lowest and highest ramp phase the architecture allows, rad.

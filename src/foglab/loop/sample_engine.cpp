@@ -106,7 +106,7 @@ SampleEngine::SampleEngine(const GyroConfig& config, RateSourcePtr applied_rate,
       dac_step_({config.loop.ramp_bits}),
       phase_crosstalk_(std::make_shared<const CrosstalkCodeTable>(config)),
       injected_(options.injected_rate),
-      injector_dac_(config.loop.ramp_bits) {
+      injector_({.dac_bits = config.loop.ramp_bits}) {
   FOGLAB_CHECK(source_ != nullptr, "the sample engine needs a rate source");
   injector_gain_ = (1.0 + config.injector.gain_error) * (1.0 + config.injector.adder_mismatch);
   injector_tracks_vpi_ = config.injector.track_vpi;
@@ -167,9 +167,9 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
   for (std::int64_t i = 0; i < count; ++i) {
     const double sagnac = rate_buffer_[static_cast<std::size_t>(i)];
     if (injected_ && !open) {  // the injector steps once per tau, synchronous with the slot
-      const std::int64_t step = injector_.step();
-      period_.injected_steps += step;
-      const auto j = static_cast<double>(injector_dac_.step(step));
+      const InjectorPath::Advance a = injector_.advance();
+      period_.injected_steps += a.step_lsb;
+      const auto j = static_cast<double>(a.code);
       injected_v_ = j * (injector_tracks_vpi_ ? dac_.volts_per_code * injector_gain_ : injector_untracked_v_);
     }
     const ModulationSlot m = modulation.step();
@@ -222,12 +222,10 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
       dac_.set_trim(gain_loop_.trim());
     }
     const std::int64_t s = first_loop_.step(hold != 0 ? 0 : d);
-    const std::int64_t jump = ramp.step(s);
-    period_.sum_s += s;
-    period_.resets += (jump != 0);
-    period_.net_resets += jump;
-    total_resets_ += (jump != 0);
-    net_resets_ += jump;
+    const LoopUpdate u{s, ramp.step(s)};
+    period_.add(u);
+    total_resets_ += (u.jump != 0);
+    net_resets_ += u.jump;
   }
 }
 
@@ -249,9 +247,8 @@ void SampleEngine::run(std::int64_t steps, bool open) {
                   noise_sigma_v_);
     }
     if (injected_ && !open) {
-      double omega = 0.0;
-      injected_->sample(time_s() + 0.5 * static_cast<double>(n) * derived_.tau_s, 0.0, std::span<double>(&omega, 1));
-      injector_.set_rate_word(injector_rate_word(omega / derived_.lsb_rate_rad_per_s));
+      injector_.set_rate(*injected_, time_s() + 0.5 * static_cast<double>(n) * derived_.tau_s,
+                         derived_.lsb_rate_rad_per_s);
     }
     std::visit([&](auto& r, auto& m) { kernel(r, m, n, open); }, ramp_, modulation_);
     if (!open) {

@@ -38,6 +38,7 @@
 #include "foglab/loop/demodulator.hpp"
 #include "foglab/loop/first_loop.hpp"
 #include "foglab/loop/gain_loop.hpp"
+#include "foglab/loop/injector_path.hpp"
 #include "foglab/loop/modulation.hpp"
 #include "foglab/loop/output_period.hpp"
 #include "foglab/loop/phase_engine.hpp"
@@ -46,7 +47,6 @@
 #include "foglab/plant/circuit_crosstalk.hpp"
 #include "foglab/plant/crosstalk_code_table.hpp"
 #include "foglab/plant/drive_adder.hpp"
-#include "foglab/stimulus/sigma_delta_injector.hpp"
 #include "foglab/plant/feedback_dac.hpp"
 #include "foglab/plant/front_end.hpp"
 #include "foglab/plant/interferometer.hpp"
@@ -72,7 +72,7 @@ struct OpenLoopResult {
 
 class SampleEngine {
  public:
-  using Ramp = AnyRampAccumulator;  // the same type as PhaseEngine::Ramp
+  using Ramp = AnyRampAccumulator;
   using Modulator = std::variant<SquareModulation, FourStateModulation, RandomWalkModulation>;
 
   SampleEngine(const GyroConfig& config, RateSourcePtr applied_rate, SampleEngineOptions options = {});
@@ -138,8 +138,7 @@ class SampleEngine {
   std::int64_t previous_total_wraps_ = 0;
   double injected_v_ = 0.0;  // V_injected at the adder: 0 without an injector
   RateSourcePtr injected_;
-  SigmaDeltaInjector injector_;
-  InjectorDac injector_dac_;
+  InjectorPath injector_;  // its steps and DAC code j (the adder takes j in volts)
   double injector_gain_ = 1.0;       // g_inj
   double injector_untracked_v_ = 0.0;  // V_lsb (1 + dac_gain_error) g_inj, when it does not track Vpi
   bool injector_tracks_vpi_ = true;

@@ -58,13 +58,13 @@ struct PhaseJumper final {
       : params(p), rng(p.seed, kSuppressionStreamId), countdown(p.interval_steps), shift(kPhaseBits - p.dac_bits) {}
 
   // Counts one transit time; true when it ends an interval (then reload() must follow).
-  bool due() {
+  bool due() noexcept {
     if (--countdown != 0) return false;
     countdown = params.interval_steps;
     return true;
   }
   // The new ramp register R0 = lo + u LSB + frac(R).
-  std::int64_t reload(std::int64_t ramp_units) {
+  std::int64_t reload(std::int64_t ramp_units) noexcept {
     const auto u = static_cast<std::int64_t>(rng() >> (64 - params.dac_bits));
     return params.window_lo_units + (u << shift) + (ramp_units & ((std::int64_t{1} << shift) - 1));
   }
@@ -84,7 +84,7 @@ struct ZeroMean2Pi final {
       : rng(p.seed, kSuppressionStreamId), shift(kPhaseBits - p.dac_bits), codes(std::int64_t{1} << p.dac_bits) {}
 
   // The DAC code of R's representation: floor(x / LSB), less 2^N with probability x / 2 pi.
-  std::int64_t code(std::int64_t ramp_units) {
+  std::int64_t code(std::int64_t ramp_units) noexcept {
     const std::int64_t x = ramp_units & (kTwoPiUnits - 1);  // R mod 2 pi (two's complement)
     const auto u = static_cast<std::int64_t>(rng() >> 16);
     return (x >> shift) - (u < x ? codes : 0);
