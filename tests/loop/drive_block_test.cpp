@@ -4,6 +4,8 @@
 #include "foglab/loop/drive_block.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -71,6 +73,25 @@ TEST(InputRange, ConfigRefusesNoiseBeyondPiOverEight) {
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("noise.arw_deg_per_sqrt_h"), std::string::npos) << e.what();
+  }
+}
+
+// AffineLine's claim: drive_i = base + floor(i slope_q / 2^32) exactly, per step in 64 bits (AffineDrive) while
+// n |slope_q| < 2^63, and filled from 128 bits beyond: 3e8 + 1/4 units per step is slope_q = 2^60.2, so it fits the
+// accumulator for 7 steps and no more (over 4096 steps the drive moves by 1.2e12 units, 0.027 rad, well inside
+// the loop's range).
+TEST(AffineLine, IsTheExactFloorOfTheLineInSixtyFourBitsOrFromTheBuffer) {
+  const AffineLine gentle(-12345.0, 1e4 + 0.25);
+  ASSERT_TRUE(gentle.fits_accumulator(4096));
+  AffineDrive drive(gentle);
+  for (std::int64_t i = 0; i < 4096; ++i) ASSERT_EQ(drive.next(i), -12345 + i * 10000 + i / 4) << i;
+  const AffineLine steep(-12345.0, 3.0e8 + 0.25);
+  EXPECT_TRUE(steep.fits_accumulator(7));
+  EXPECT_FALSE(steep.fits_accumulator(8));
+  std::vector<std::int64_t> buffer(4096);
+  steep.fill(buffer);
+  for (std::int64_t i = 0; i < 4096; ++i) {
+    ASSERT_EQ(buffer[static_cast<std::size_t>(i)], -12345 + i * 300000000 + i / 4) << i;
   }
 }
 

@@ -379,5 +379,38 @@ TEST(PhaseEngine, TableModelFollowsItsNumericTheory) {
   EXPECT_FALSE(locked_at(c, 1.1 * a, 400000));
 }
 
+// An affine source (the engine computes the drive base + floor(i slope_q / 2^32) per step, loop/drive_block.hpp
+// AffineLine) and the same input as a sampled source (drive rounded per step) differ by a few register units per
+// step. The DAC then dithers on the same codes, give or take one: over an output period of M steps the outputs
+// differ by at most 2 LSB / (M K_s).
+void expect_affine_matches_sampled(double accel_rad_per_s2) {
+  const GyroConfig c = test::paper_gyro();
+  const DerivedQuantities d = derive(c);
+  PhaseEngine affine(c, std::make_shared<LinearRate>(0.0, accel_rad_per_s2));
+  PhaseEngine sampled(c, std::make_shared<FunctionRate>([accel_rad_per_s2](double t) { return accel_rad_per_s2 * t; }));
+  const double tol = 2.0 * d.lsb_phase_rad / (static_cast<double>(d.steps_per_output) * d.sagnac_scale_s);
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_NEAR(affine.next_output().rate_rad_per_s, sampled.next_output().rate_rad_per_s, tol) << i;
+  }
+  affine.advance(2048 * 20);  // whole blocks of 2048 transit times
+  sampled.advance(2048 * 20);
+  EXPECT_NEAR(affine.unwrapped_ramp_rad(), sampled.unwrapped_ramp_rad(), 2.0 * d.lsb_phase_rad);
+}
+
+TEST(PhaseEngine, AffineAndSampledSourcesAgree) {
+  // 1e-4 and 5e-4 rad/s^2: the drive grows by 4e-9 and 2e-8 rad per transit time on the paper's gyro.
+  expect_affine_matches_sampled(1e-4);
+  expect_affine_matches_sampled(5e-4);
+}
+
+// The affine drive's accumulator i slope_q, an int64 with 32 fractional bits, once overflowed over a block of
+// n = 2048 steps (undefined behaviour, seen by UBSan) when the drive grew by more than 2^63 / (2^32 n) register units
+// per step: 2.3e-8 rad per transit time, 6e-4 rad/s^2 on the paper's gyro; at 2e-3 rad/s^2 the output was off by
+// about 2 deg/h. Beyond that bound the block's drive is now filled from 128 bits. 2e-3 and 2e-2 rad/s^2 are 3x and 30x it.
+TEST(PhaseEngine, AffineAndSampledSourcesAgreeOnSteepSweeps) {
+  expect_affine_matches_sampled(2e-3);
+  expect_affine_matches_sampled(2e-2);
+}
+
 }  // namespace
 }  // namespace foglab

@@ -48,14 +48,35 @@ struct DriveInput {
 // white-noise sigma of [noise] in register units per transit time.
 DriveInput drive_input(const GyroConfig& config, const DerivedQuantities& derived, bool include_earth_rate);
 
-// The drive of a block whose input is a straight line in time and noiseless (RateSource::affine), computed per
-// step instead of buffered:
+// The drive of a block of n steps whose input is a straight line in time and noiseless (RateSource::affine):
 //   drive_i = base + floor(i slope_q / 2^32),  base = round(phi_s(t0) 2^48 / 2 pi),
 //             slope_q = round(2^32 (phi_s(t0 + tau) - phi_s(t0)) 2^48 / 2 pi)  (register units, 32 fractional bits)
+// Both ends of the block are checked to lie in |phi_s| < pi, so the drive moves by less than 2 pi = 2^48 units
+// over it: n |slope_q| < 2^81 and i slope_q fits in 128 bits. The kernel computes it per step in a 64-bit
+// accumulator (AffineDrive) when n |slope_q| < 2^63, which a drive growing by less than 2^31 / n units per step
+// (2.3e-8 rad per transit time for n = 2048) meets; a steeper line fills the block's drive buffer (fill()).
+struct AffineLine final {
+  AffineLine(double base_units, double slope_units)
+      : base(std::llrint(base_units)), slope_q(static_cast<int128>(std::nearbyint(slope_units * 0x1.0p32))) {}
+
+  bool fits_accumulator(std::int64_t steps) const {
+    const int128 reach = (slope_q < 0 ? -slope_q : slope_q) * steps;
+    return reach < (int128{1} << 63);
+  }
+  void fill(std::span<std::int64_t> drive) const {
+    for (std::size_t i = 0; i < drive.size(); ++i) {
+      drive[i] = base + static_cast<std::int64_t>((static_cast<int128>(i) * slope_q) >> 32);
+    }
+  }
+
+  std::int64_t base;
+  int128 slope_q;
+};
+
+// AffineLine's drive per step, for a block with fits_accumulator().
 struct AffineDrive final {
-  // base_units, slope_units: phi_s(t0) and its growth per step, in register units.
-  AffineDrive(double base_units, double slope_units)
-      : base(std::llrint(base_units)), slope_q(std::llrint(slope_units * 0x1.0p32)) {}
+  explicit AffineDrive(const AffineLine& line) noexcept
+      : base(line.base), slope_q(static_cast<std::int64_t>(line.slope_q)) {}
   // drive_i for i = 0, 1, ... in turn (the index is the buffered drive's; here implied by the count of calls).
   std::int64_t next(std::int64_t) noexcept {
     const std::int64_t d = base + (accumulator >> 32);

@@ -195,7 +195,12 @@ void PhaseEngine::run(std::int64_t steps) {
       check_sagnac_phase(rate0 * derived_.sagnac_scale_s, max_phase, derived_.sagnac_scale_s);
       check_sagnac_phase((rate0 + slope * dn) * derived_.sagnac_scale_s, max_phase, derived_.sagnac_scale_s);
       check_dither(std::max(std::abs(rate0), std::abs(rate0 + slope * dn)) * derived_.sagnac_scale_s);
-      affine_drive.emplace(rate0 * ks_units, slope * ks_units);
+      const AffineLine line(rate0 * ks_units, slope * ks_units);
+      if (line.fits_accumulator(n)) {
+        affine_drive.emplace(line);
+      } else {
+        line.fill(std::span<std::int64_t>(drive_buffer_.data(), un));
+      }
       period_.sum_input_rad_per_s += dn * rate0 + slope * 0.5 * dn * (dn - 1.0);
     } else {
       period_.sum_input_rad_per_s +=
