@@ -5,12 +5,14 @@
 // (rate_i = Omega(t0 + i tau) + Omega_earth, rad/s). The noise stream advances by one draw per step.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/config/gyro_config.hpp"
+#include "foglab/core/phase_units.hpp"
 #include "foglab/core/rng.hpp"
 #include "foglab/stimulus/rate_source.hpp"
 
@@ -45,6 +47,53 @@ struct DriveInput {
 // The gyro's drive parameters: its tau and K_s, the earth-rate component of [site]/[mount] (when included) and the
 // white-noise sigma of [noise] in register units per transit time.
 DriveInput drive_input(const GyroConfig& config, const DerivedQuantities& derived, bool include_earth_rate);
+
+// The drive of a block of n steps whose input is a straight line in time and noiseless (RateSource::affine):
+//   drive_i = base + floor(i slope_q / 2^32),  base = round(phi_s(t0) 2^48 / 2 pi),
+//             slope_q = round(2^32 (phi_s(t0 + tau) - phi_s(t0)) 2^48 / 2 pi)  (register units, 32 fractional bits)
+// Both ends of the block are checked to lie in |phi_s| < pi, so the drive moves by less than 2 pi = 2^48 units
+// over it: n |slope_q| < 2^81 and i slope_q fits in 128 bits. The kernel computes it per step in a 64-bit
+// accumulator (AffineDrive) when n |slope_q| < 2^63, which a drive growing by less than 2^31 / n units per step
+// (2.3e-8 rad per transit time for n = 2048) meets; a steeper line fills the block's drive buffer (fill()).
+struct AffineLine final {
+  AffineLine(double base_units, double slope_units)
+      : base(std::llrint(base_units)), slope_q(static_cast<int128>(std::nearbyint(slope_units * 0x1.0p32))) {}
+
+  bool fits_accumulator(std::int64_t steps) const {
+    const int128 reach = (slope_q < 0 ? -slope_q : slope_q) * steps;
+    return reach < (int128{1} << 63);
+  }
+  void fill(std::span<std::int64_t> drive) const {
+    for (std::size_t i = 0; i < drive.size(); ++i) {
+      drive[i] = base + static_cast<std::int64_t>((static_cast<int128>(i) * slope_q) >> 32);
+    }
+  }
+
+  std::int64_t base;
+  int128 slope_q;
+};
+
+// AffineLine's drive per step, for a block with fits_accumulator().
+struct AffineDrive final {
+  explicit AffineDrive(const AffineLine& line) noexcept
+      : base(line.base), slope_q(static_cast<std::int64_t>(line.slope_q)) {}
+  // drive_i for i = 0, 1, ... in turn (the index is the buffered drive's; here implied by the count of calls).
+  std::int64_t next(std::int64_t) noexcept {
+    const std::int64_t d = base + (accumulator >> 32);
+    accumulator += slope_q;
+    return d;
+  }
+
+  std::int64_t base;
+  std::int64_t slope_q;
+  std::int64_t accumulator = 0;  // i slope_q
+};
+
+// The drive of a block from the buffer fill_drive_block() filled.
+struct BufferedDrive final {
+  std::int64_t next(std::int64_t i) const noexcept { return units[i]; }
+  const std::int64_t* units;
+};
 
 // Fills rate[i] and drive[i] for the block starting at t0 (both spans of the block's length; noise_scratch too);
 // returns the sum of the input rates over the block.
