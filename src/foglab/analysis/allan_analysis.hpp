@@ -27,18 +27,20 @@ struct AllanOptions {
   double confidence = 0.683;
 };
 
-// A term's JSON key and the scale from its deg/h-based value.
+// A term's JSON key, the scale from its deg/h-based value to the key's unit, and its name and unit in text.
 struct NoiseTermKey {
   NoiseTerm term;
   std::string_view key;
   double scale;
+  std::string_view doc;
+  std::string_view unit;
 };
 inline constexpr std::array<NoiseTermKey, kNoiseTerms> kNoiseTermKeys{{
-    {NoiseTerm::kQuantization, "quantization_deg", 1.0 / 3600.0},
-    {NoiseTerm::kAngleRandomWalk, "arw_deg_per_sqrt_h", 1.0 / 60.0},
-    {NoiseTerm::kBiasInstability, "bias_instability_deg_per_h", 1.0},
-    {NoiseTerm::kRateRandomWalk, "rate_random_walk_deg_per_h_per_sqrt_h", 60.0},
-    {NoiseTerm::kRateRamp, "rate_ramp_deg_per_h_per_h", 3600.0},
+    {NoiseTerm::kQuantization, "quantization_deg", 1.0 / 3600.0, "quantization noise", "deg"},
+    {NoiseTerm::kAngleRandomWalk, "arw_deg_per_sqrt_h", 1.0 / 60.0, "angle random walk", "deg/sqrt(h)"},
+    {NoiseTerm::kBiasInstability, "bias_instability_deg_per_h", 1.0, "bias instability", "deg/h"},
+    {NoiseTerm::kRateRandomWalk, "rate_random_walk_deg_per_h_per_sqrt_h", 60.0, "rate random walk", "deg/h/sqrt(h)"},
+    {NoiseTerm::kRateRamp, "rate_ramp_deg_per_h_per_h", 3600.0, "rate ramp", "deg/h/h"},
 }};
 
 struct AllanAxisResult {
@@ -153,13 +155,8 @@ void AllanAxisResult::visit(V& v) const {
   v("mean_rate_deg_per_h", mean_rate_deg_per_h, {.doc = "mean rate", .unit = "deg/h", .summary = true});
   v("confidence", confidence, {});
   allan_detail::visit_curve(v, adev, true);
-  static constexpr std::array<std::string_view, kNoiseTerms> kDocs{
-      "quantization noise", "angle random walk", "bias instability", "rate random walk", "rate ramp"};
-  static constexpr std::array<std::string_view, kNoiseTerms> kUnits{"deg", "deg/sqrt(h)", "deg/h", "deg/h/sqrt(h)",
-                                                                    "deg/h/h"};
   for (const NoiseTermKey& t : kNoiseTermKeys) {
-    const auto i = static_cast<std::size_t>(t.term);
-    v(t.key, term_value(t), {.doc = kDocs[i], .unit = kUnits[i], .summary = true, .digits = 4});
+    v(t.key, term_value(t), {.doc = t.doc, .unit = t.unit, .summary = true, .digits = 4});
   }
   v("readouts", allan_detail::ReadoutsView{readouts}, {});
   v("fit", allan_detail::FitView{fit}, {});

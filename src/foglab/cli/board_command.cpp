@@ -91,9 +91,7 @@ int run_board_cli(const BoardCliOptions& o) {
     for (std::size_t i = 0; i < board.axes.size(); ++i) board.axes[i].noise.seed = *o.seed + static_cast<std::int64_t>(i);
   }
   BoardRunOptions opt;
-  for (const auto& [name, value] : enum_names(BoardProcedure{})) {
-    if (name == o.procedure) opt.procedure = value;
-  }
+  opt.procedure = *enum_from_name<BoardProcedure>(o.procedure);  // CLI11's IsMember took one of its names
   const bool paper = opt.procedure != BoardProcedure::kOpenLoop;
   if (!paper && (o.target || o.injector || o.all_pairs || !o.sweep.from.empty() || !o.sweep.to.empty() ||
                  !o.sweep.sweep_rate.empty())) {

@@ -58,9 +58,7 @@ int run_inject_cli(const InjectCliOptions& o) {
   InjectOptions opt;
   opt.rate_rad_per_s = parse_rate_arg(o.rate, "--rate", derive(config));
   opt.taus = o.taus;
-  for (const auto& [name, value] : enum_names(InjectFormat{})) {
-    if (name == format) opt.format = value;
-  }
+  opt.format = *enum_from_name<InjectFormat>(format);  // chosen_format gives one of the table's names
   opt.out_path = o.out;
   opt.rate_label = o.rate;
   // Without --out the sequence goes to stdout, unless --json (then stdout holds only the JSON object).

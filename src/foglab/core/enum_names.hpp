@@ -2,6 +2,7 @@
 // {name, value} pairs, and config keys, CLI choices and result fields are written and read by those names.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string_view>
 #include <utility>
@@ -17,6 +18,15 @@ std::string_view enum_to_name(E value) {
     if (v == value) return name;
   }
   return "?";
+}
+
+// The value named `name`, or nothing when the table has no such name.
+template <class E>
+std::optional<E> enum_from_name(std::string_view name) {
+  for (const auto& [n, v] : enum_names(E{})) {
+    if (n == name) return v;
+  }
+  return std::nullopt;
 }
 
 }  // namespace foglab

@@ -33,6 +33,12 @@ struct ResultField {
   int digits = 6;              // significant digits in the text summary
 };
 
+// A rate stored in rad/s and written in deg/h (a rate of change in rad/s^2 written in (deg/h)/s: pass that unit).
+constexpr ResultField deg_per_h(std::string_view doc, bool summary = false, int digits = 6,
+                                std::string_view unit = "deg/h") {
+  return {.doc = doc, .scale = kDegPerHPerRadPerS, .unit = unit, .summary = summary, .digits = digits};
+}
+
 // What the writers dispatch on: optionals, sequences (vector, array) and nested results (anything with a visit()).
 namespace result_traits {
 

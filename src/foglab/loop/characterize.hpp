@@ -39,9 +39,7 @@ struct Characterization {
 
   template <class V>
   void visit(V& v) const {
-    const auto rate = [](std::string_view doc) {
-      return ResultField{.doc = doc, .scale = kDegPerHPerRadPerS, .unit = "deg/h", .summary = true};
-    };
+    const auto rate = [](std::string_view doc) { return deg_per_h(doc, true); };
     const double lower = predicted_rate_rad_per_s.lower_rad;
     const double upper = predicted_rate_rad_per_s.upper_rad;
     v("engine", engine, {.doc = "engine", .summary = true});

@@ -57,9 +57,7 @@ struct AdaptiveSearchResult {
 
   template <class V>
   void visit(V& v) const {
-    constexpr auto rate = [](std::string_view doc, bool summary) {
-      return ResultField{.doc = doc, .scale = kDegPerHPerRadPerS, .unit = "deg/h", .summary = summary, .digits = 5};
-    };
+    using deadband_result_detail::rate;
     const std::string_view method = "injected";
     const std::string_view strategy = "adaptive";
     v("method", method, {.doc = "method", .summary = true});

@@ -41,9 +41,7 @@ struct SimulateResult {
 
   template <class V>
   void visit(V& v) const {
-    constexpr auto rate = [](std::string_view doc) {
-      return ResultField{.doc = doc, .scale = kDegPerHPerRadPerS, .unit = "deg/h", .summary = true};
-    };
+    const auto rate = [](std::string_view doc) { return deg_per_h(doc, true); };
     v("engine", engine, {.doc = "engine", .summary = true});
     v("mean_rate_deg_per_h", mean_rate_rad_per_s, rate("mean output rate"));
     v("input_rate_deg_per_h", input_rate_rad_per_s, rate("input rate (applied + earth)"));

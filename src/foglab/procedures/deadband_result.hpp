@@ -70,9 +70,8 @@ struct DeadbandResult {
 
 namespace deadband_result_detail {
 
-inline constexpr ResultField rate(std::string_view doc, bool summary = false) {
-  return {.doc = doc, .scale = kDegPerHPerRadPerS, .unit = "deg/h", .summary = summary, .digits = 5};
-}
+// The dead-band results' rates, to 5 significant digits in the text.
+constexpr ResultField rate(std::string_view doc, bool summary = false) { return deg_per_h(doc, summary, 5); }
 
 // The "fit" object: the swept-model fit's parameters, their sds and its window.
 struct FitView {
@@ -117,7 +116,7 @@ struct ZeroOutputView {
     v("end_s", z.end_s, {});
     v("plateau_deg_per_h", z.plateau_rad_per_s, rate("locked plateau", z.found));
     v("k_plateau", r.k_plateau, {.doc = "k from the plateau", .summary = z.found, .digits = 4});
-    v("sweep_rate_deg_per_h_per_s", z.sweep_rate_rad_per_s2, rate("sweep rate"));
+    v("sweep_rate_deg_per_h_per_s", z.sweep_rate_rad_per_s2, deg_per_h("sweep rate", false, 5, "(deg/h)/s"));
     v("block_noise_deg_per_h", z.noise_rad_per_s, rate("block noise"));
     v("window_blocks", z.window_blocks, {});
   }
@@ -160,8 +159,7 @@ void DeadbandResult::visit(V& v) const {
   } else {
     v("from_deg_per_h", o.from_rad_per_s, rate("injected sweep from", true));
     v("to_deg_per_h", o.to_rad_per_s, rate("injected sweep to", true));
-    v("sweep_rate_deg_per_h_per_s", o.sweep_rate_rad_per_s2,
-      {.doc = "sweep rate", .scale = kDegPerHPerRadPerS, .unit = "(deg/h)/s", .summary = true, .digits = 4});
+    v("sweep_rate_deg_per_h_per_s", o.sweep_rate_rad_per_s2, deg_per_h("sweep rate", true, 4, "(deg/h)/s"));
     v("true_rate_deg_per_h", o.true_rate_rad_per_s, rate("true rate"));
   }
   v("crosstalk_source", crosstalk_source, {});

@@ -51,10 +51,8 @@ struct InjectResult {
     v("m", m, {.doc = "steps of q + 1 LSB", .summary = true});
     v("n", n, {.doc = "transit times", .summary = true});
     v("q", q, {.doc = "q (LSB)", .summary = true});
-    v("rate_deg_per_h", rate_rad_per_s,
-      {.doc = "requested rate", .scale = kDegPerHPerRadPerS, .unit = "deg/h", .summary = true, .digits = 9});
-    v("achieved_rate_deg_per_h", achieved_rate_rad_per_s,
-      {.doc = "achieved rate", .scale = kDegPerHPerRadPerS, .unit = "deg/h", .summary = true, .digits = 9});
+    v("rate_deg_per_h", rate_rad_per_s, deg_per_h("requested rate", true, 9));
+    v("achieved_rate_deg_per_h", achieved_rate_rad_per_s, deg_per_h("achieved rate", true, 9));
     v("rate_word", rate_word, {});
     v("rate_word_fraction_bits", rate_word_fraction_bits, {});
     v("long_run_rate_deg_per_h", long_run_rate_rad_per_s, {.scale = kDegPerHPerRadPerS});

@@ -15,17 +15,12 @@ bool method_config(const std::string& name, GyroConfig& c, EngineKind engine, st
     c.suppression.method = SuppressionMethod::kRandomDither;
     c.suppression.dither = DitherKind::kPeriodic;
   } else {
-    bool found = false;
-    for (const auto& [n, m] : kSuppressionMethodNames) {
-      if (n == name) {
-        c.suppression.method = m;
-        found = true;
-      }
-    }
-    if (!found) {
+    const std::optional<SuppressionMethod> method = enum_from_name<SuppressionMethod>(name);
+    if (!method) {
       throw InputError("--methods: unknown method \"" + name +
                        "\" (none, random-walk-modulation, phase-jumps, zero-mean-2pi, random-dither, periodic-dither)");
     }
+    c.suppression.method = *method;
     if (c.suppression.method == SuppressionMethod::kRandomDither) c.suppression.dither = DitherKind::kRandom;
   }
   if (const auto reason = suppression_unsupported(engine, c.suppression.method)) {
