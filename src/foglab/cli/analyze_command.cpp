@@ -1,11 +1,10 @@
 // `foglab analyze LOG [--time-col C --rate-col C --applied-col C --units U --profile FILE --ramp-reset R
 //                      --gyro GYRO.toml --block N --z Z]`: dead band, bias and scale factor from a recorded sweep.
 // The output is paired with the applied rate (a column of the log, or a profile file of time and applied rate,
-// interpolated onto the log's times: cli/sweep_log_reader.hpp). The analysis is procedures/log_analysis.hpp's
+// interpolated onto the log's times: procedures/rate_log.hpp read_sweep_log). The analysis is procedures/log_analysis.hpp's
 // analyze_log(); this file parses the options, reads the log, calls it and prints its result.
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -14,10 +13,8 @@
 #include "foglab/cli/log_options.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
-#include "foglab/cli/sweep_log_reader.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/io/result_json.hpp"
-#include "foglab/io/result_text.hpp"
 #include "foglab/procedures/log_analysis.hpp"
 #include "foglab/report/sweep_charts.hpp"
 
@@ -28,7 +25,6 @@ struct AnalyzeCliOptions {
   CommonOptions common;
   ReportOptions report;
   LogOptions log;
-  std::string profile;
   std::string ramp_reset;
   std::int64_t block = 0;  // 0: 1/400 of the log
   double z = 4.0;
@@ -48,11 +44,11 @@ int run_analyze(const AnalyzeCliOptions& o) {
   check_report_option(o.report);
   std::optional<GyroConfig> gyro;
   if (!o.log.gyro.empty()) gyro = load_gyro_config(o.log.gyro);
-  const SweepLog log = read_sweep_log(o.log, o.profile);
+  const SweepLog log = read_sweep_log(o.log);
   const AnalyzeResult result = analyze_log(log, analysis_options(o), gyro ? &*gyro : nullptr);
   const nlohmann::ordered_json j = to_json(result);
   if (!o.report.path.empty()) {
-    write_command_report(o.report, "analyze", "foglab analyze: " + o.log.path,
+    write_command_report(o.report.path, "analyze", "foglab analyze: " + o.log.path,
                          gyro ? config_to_json(*gyro) : nlohmann::ordered_json(), j,
                          log_analysis_charts(log, result, gyro ? &*gyro : nullptr));
   }
@@ -72,7 +68,7 @@ Command register_analyze(CLI::App& root) {
   auto o = std::make_shared<AnalyzeCliOptions>();
   CLI::App* app = root.add_subcommand("analyze", "dead band, bias and scale factor from a recorded sweep");
   add_log_options(*app, o->log, /*with_applied=*/true, kDefaultAnalyzeMaxRows);
-  app->add_option("--profile", o->profile, "applied-rate profile: time_s, applied_deg_per_h (or columns 0, 1)")
+  app->add_option("--profile", o->log.profile, "applied-rate profile: time_s, applied_deg_per_h (or columns 0, 1)")
       ->type_name("FILE");
   app->add_option("--ramp-reset", o->ramp_reset, "reset architecture of the gyro (default: --gyro's, else bipolar)")
       ->check(CLI::IsMember({"wrap", "centered", "bipolar"}));

@@ -3,23 +3,19 @@
 // (procedures/board_procedure.hpp). The open-loop characterisation recovers the whole 3x3 matrix; the seed paper's
 // inter-axis procedure (axis J's DAC as the injector for axis I) reads axis I's dead band, by default for the three
 // pairs (0 by 1, 1 by 2, 2 by 0). --json: k_matrix_configured, k_matrix_estimate (3x3), each axis's dead band.
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
-
-#include <fmt/format.h>
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/board_config.hpp"
 #include "foglab/config/derived.hpp"
-#include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
-#include "foglab/loop/lock_theory.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/board_run.hpp"
+#include "foglab/report/result_tables.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -52,37 +48,8 @@ DeadbandOptions sweep_options(const BoardConfig& board, int target, const BoardC
   const GyroConfig& axis = board.axes[static_cast<std::size_t>(target)];
   const DerivedQuantities d = derive(axis);
   DeadbandOptions dopt;
-  parse_sweep_options(o.sweep, d, d.earth_rate_input_rad_per_s, axis, dopt);
+  parse_sweep_arguments(o.sweep, d, d.earth_rate_input_rad_per_s, axis, dopt);
   return dopt;
-}
-
-std::string board_text(const BoardConfig& board, const std::string& path, const BoardRunResult& r) {
-  std::string out = fmt::format("foglab board: {} ({}), crosstalk from the {}\n", board.name, path,
-                                enum_to_name(r.crosstalk_source));
-  for (const BoardAxisSummary& x : r.axes) {
-    out += fmt::format("  axis {} {:<12} tau {:.4f} us  self term {}\n", x.axis, x.name, x.tau_s * 1e6,
-                       enum_to_name(x.self_crosstalk_model));
-  }
-  auto matrix = [&](const char* title, const Matrix3& m) {
-    out += fmt::format("  {}\n", title);
-    for (const auto& row : m) out += fmt::format("    {:>12.5g} {:>12.5g} {:>12.5g}\n", row[0], row[1], row[2]);
-  };
-  matrix("k configured (row i: axis i's error, column j: axis j's DAC)", r.k_matrix_configured);
-  if (r.open_loop) {
-    matrix("k estimated, open loop", r.open_loop->k_estimate);
-    out += fmt::format("  open loop: {} levels x {:.4g} s per DAC, {:.4g} s of gyro time\n", r.open_loop->levels,
-                       r.open_loop->level_time_s, r.open_loop->gyro_time_s);
-  }
-  for (const InterAxisSummary& x : r.inter_axis) {
-    const DeadbandResult& db = x.run.deadband;
-    out += fmt::format(
-        "  axis {} by axis {}'s DAC: band [{:.6g}, {:.6g}] deg/h ({}), k_estimate {:.4g} (self {:.4g}, cross {:.4g}), "
-        "{:.0f} s\n",
-        x.run.target, x.run.injector, rad_per_s_to_deg_per_h(db.lower_rad_per_s),
-        rad_per_s_to_deg_per_h(db.upper_rad_per_s), enum_to_name(db.source), db.k_estimate, x.k_self_configured,
-        x.k_cross_configured, db.gyro_time_s);
-  }
-  return out + fmt::format("  gyro time {:.4g} s\n", r.gyro_time_s);
 }
 
 int run_board_cli(const BoardCliOptions& o) {

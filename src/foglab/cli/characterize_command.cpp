@@ -10,10 +10,10 @@
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
-#include "foglab/cli/run_time_estimate.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/loop/characterize.hpp"
 #include "foglab/report/analysis_charts.hpp"
+#include "foglab/report/result_tables.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -38,15 +38,13 @@ int run_characterize(const CharacterizeCliOptions& o) {
   }
   const Characterization c = characterize(config, kind, {.points = o.points, .taus_per_point = o.taus});
   const nlohmann::ordered_json j = to_json(c);
-  write_command_report(o.report, "characterize",
+  write_command_report(o.report.path, "characterize",
                        fmt::format("foglab characterize: {}, open-loop e(R) on the {} engine", config.name, o.engine),
                        config_to_json(config), j, {error_curve_chart(c.ramp_phase_rad, c.error_rad, o.engine)});
-  std::string header = fmt::format("foglab characterize: {} on the {} engine\n  {:>16} {:>16}", config.name, o.engine,
-                                   "ramp_phase_rad", "error_rad");
-  for (std::size_t i = 0; i < c.error_rad.size(); ++i) {
-    header += fmt::format("\n  {:>16.6g} {:>16.6g}", c.ramp_phase_rad[i], c.error_rad[i]);
-  }
-  print_result(o.common, j, header, c);
+  print_result(o.common, j,
+               fmt::format("foglab characterize: {} on the {} engine\n{}", config.name, o.engine,
+                           characterization_table(c)),
+               c);
   return 0;
 }
 

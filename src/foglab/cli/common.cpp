@@ -3,18 +3,15 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/error.hpp"
-#include "foglab/core/constants.hpp"
-#include "foglab/core/quantity.hpp"
 #include "foglab/io/result_json.hpp"
-#include "foglab/loop/drive_block.hpp"
 #include "foglab/procedures/gyro_info.hpp"
+#include "foglab/procedures/run_time_estimate.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -31,6 +28,17 @@ void check_finite(const nlohmann::ordered_json& j, const std::string& where) {
 }
 
 }  // namespace
+
+void add_allow_long_option(CLI::App& app, bool& allow_long) {
+  app.add_flag("--allow-long", allow_long,
+               fmt::format("run even when the estimated run time exceeds {:g} h", kMaxRunWithoutConsent_s / 3600.0));
+}
+
+void check_run_time(const std::string& command, const std::string& option, double transit_times, EngineKind engine,
+                    const GyroConfig& config, bool allow_long, bool quiet) {
+  const auto said = check_run_time_consent(option, transit_times, engine, config, allow_long);
+  if (said && !quiet) std::cerr << "foglab " << command << ": " << *said << '\n';
+}
 
 void add_gyro_options(CLI::App& app, CommonOptions& o) {
   app.add_option("gyro", o.gyro_path, "gyro configuration (TOML)")->required()->type_name("GYRO.toml");
@@ -53,35 +61,10 @@ GyroConfig load_gyro(const CommonOptions& o) {
   return config;
 }
 
-double parse_rate_arg(const std::string& text, const std::string& option, const DerivedQuantities& derived) {
-  return parse_rate(text, option).to_rad_per_s(derived.lsb_rate_rad_per_s);
-}
-
-void check_unambiguous_rate(double input_rad_per_s, const std::string& option, const std::string& text,
-                            const GyroConfig& config) {
-  check_input_rate(input_rad_per_s, config, option + ": " + text);
-}
-
 void add_sweep_options(CLI::App& app, SweepCliOptions& o, const std::string& what) {
   app.add_option("--from", o.from, "injected rate at the start of " + what + " (deg/h unless suffixed)");
   app.add_option("--to", o.to, "injected rate at the end of " + what);
   app.add_option("--sweep-rate", o.sweep_rate, "sweep rate, (deg/h)/s");
-}
-
-void parse_sweep_options(const SweepCliOptions& o, const DerivedQuantities& d, double offset, const GyroConfig& config,
-                         DeadbandOptions& out) {
-  if (!o.from.empty() || !o.to.empty()) {
-    if (o.from.empty() || o.to.empty()) throw InputError("--from and --to go together");
-    out.from_rad_per_s = parse_rate_arg(o.from, "--from", d);
-    out.to_rad_per_s = parse_rate_arg(o.to, "--to", d);
-    check_unambiguous_rate(offset + out.from_rad_per_s, "--from", o.from, config);
-    check_unambiguous_rate(offset + out.to_rad_per_s, "--to", o.to, config);
-    if (out.from_rad_per_s == out.to_rad_per_s) throw InputError("--from and --to: must differ");
-  }
-  if (!o.sweep_rate.empty()) {
-    out.sweep_rate_rad_per_s2 = parse_rate_arg(o.sweep_rate, "--sweep-rate", d);
-    if (!(out.sweep_rate_rad_per_s2 > 0.0)) throw InputError("--sweep-rate: must be positive ((deg/h)/s)");
-  }
 }
 
 void print_json(const nlohmann::ordered_json& object) {

@@ -1,5 +1,5 @@
 // Pieces the commands share: the gyro-config argument, --json / --quiet / --seed, JSON printing that refuses
-// non-finite numbers, and rate parsing against a gyro.
+// non-finite numbers, --from/--to/--sweep-rate and --allow-long.
 #pragma once
 
 #include <iostream>
@@ -12,7 +12,8 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/io/result_text.hpp"
-#include "foglab/procedures/deadband_options.hpp"
+#include "foglab/loop/engine_kind.hpp"
+#include "foglab/procedures/rate_arguments.hpp"
 
 namespace foglab::cli {
 
@@ -34,27 +35,17 @@ void add_output_options(CLI::App& app, CommonOptions& options);
 // Loads the config and applies --seed.
 GyroConfig load_gyro(const CommonOptions& options);
 
-// A rate argument ("0.11", "3e-5deg/s", "0.01lsb", ...) in rad/s for this gyro.
-double parse_rate_arg(const std::string& text, const std::string& option, const DerivedQuantities& derived);
-
-// The closed loop is unambiguous only while |Omega_in| K_s <= pi - max|e| - 8 sigma_w (loop/drive_block.hpp: the
-// Sagnac phase within one fringe, less the crosstalk and the noise): InputError("<option>: <text> ...") when the
-// input rate `input_rad_per_s` that `text` leads to lies outside.
-void check_unambiguous_rate(double input_rad_per_s, const std::string& option, const std::string& text,
-                            const GyroConfig& config);
-
-// --from R1 --to R2 --sweep-rate S of an injected sweep (deadband, board).
-struct SweepCliOptions {
-  std::string from;
-  std::string to;
-  std::string sweep_rate;
-};
+// --from R1 --to R2 --sweep-rate S of an injected sweep (deadband, board): procedures/rate_arguments.hpp.
+using SweepCliOptions = SweepArguments;
 void add_sweep_options(CLI::App& app, SweepCliOptions& options, const std::string& what);
 
-// The sweep's ends and rate in rad/s for this gyro (left at 0 when not given: with_defaults fills them): --from and
-// --to go together, differ, and with `offset` (true + earth rate) lie inside the loop's unambiguous range.
-void parse_sweep_options(const SweepCliOptions& options, const DerivedQuantities& derived, double offset_rad_per_s,
-                         const GyroConfig& config, DeadbandOptions& out);
+// Adds --allow-long to `app`.
+void add_allow_long_option(CLI::App& app, bool& allow_long);
+
+// The long-run policy (procedures/run_time_estimate.hpp) for `command`: throws for a run too long without
+// --allow-long; prints the estimate on stderr ("foglab <command>: ...") when the run is long and not `quiet`.
+void check_run_time(const std::string& command, const std::string& option, double transit_times, EngineKind engine,
+                    const GyroConfig& config, bool allow_long, bool quiet);
 
 // Prints exactly one JSON object on stdout. Throws InternalError if it holds a NaN or an infinity.
 void print_json(const nlohmann::ordered_json& object);

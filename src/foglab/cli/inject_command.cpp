@@ -5,7 +5,6 @@
 //   npy  the csv's columns as a structured array of int64 (io/trace_writer.hpp)
 // With --out the format follows the file's extension (.csv, .npy, .hex/.mem, .h/.c); a --format that differs is an
 // error, so a .npy never holds text.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -15,7 +14,6 @@
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/derived.hpp"
-#include "foglab/core/error.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/injector_sequence.hpp"
 
@@ -31,34 +29,14 @@ struct InjectCliOptions {
   std::string out;
 };
 
-// The format an --out extension names (.csv, .npy; .hex and .mem for $readmemh; .h and .c), or "" for another.
-std::string format_of_extension(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".csv" || ext == ".npy" || ext == ".c") return ext.substr(1);
-  if (ext == ".hex" || ext == ".mem") return "hex";
-  if (ext == ".h") return "c";
-  return "";
-}
-
-// The format to write: --out's extension decides when it names one, and a different --format is refused;
-// another extension (or stdout) takes --format. npy is binary: only into an .npy file.
-std::string chosen_format(const InjectCliOptions& o) {
-  const std::string by_name = o.out.empty() ? "" : format_of_extension(o.out);
-  if (!by_name.empty() && o.format_given && o.format != by_name) {
-    throw InputError("--format " + o.format + ": --out " + o.out + " names the " + by_name + " format");
-  }
-  const std::string format = by_name.empty() ? o.format : by_name;
-  if (format == "npy" && by_name != "npy") throw InputError("--format npy: needs --out FILE.npy");
-  return format;
-}
-
 int run_inject_cli(const InjectCliOptions& o) {
-  const std::string format = chosen_format(o);
+  const InjectFormat format = inject_format_for(o.out, o.format_given ? enum_from_name<InjectFormat>(o.format)
+                                                                      : std::optional<InjectFormat>());
   const GyroConfig config = load_gyro(o.common);
   InjectOptions opt;
   opt.rate_rad_per_s = parse_rate_arg(o.rate, "--rate", derive(config));
   opt.taus = o.taus;
-  opt.format = *enum_from_name<InjectFormat>(format);  // chosen_format gives one of the table's names
+  opt.format = format;
   opt.out_path = o.out;
   opt.rate_label = o.rate;
   // Without --out the sequence goes to stdout, unless --json (then stdout holds only the JSON object).

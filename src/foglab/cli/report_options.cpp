@@ -20,17 +20,4 @@ std::unique_ptr<Progress> make_command_progress(const std::string& command, doub
   return make_progress("foglab " + command, total, unit, report.progress, common.quiet, common.json);
 }
 
-void write_command_report(const ReportOptions& o, const std::string& command, const std::string& title,
-                          nlohmann::ordered_json config, const nlohmann::ordered_json& result,
-                          std::vector<Chart> charts) {
-  if (o.path.empty()) return;
-  ReportPage page;
-  page.command = command;
-  page.title = title;
-  page.config = std::move(config);
-  page.result = result;
-  page.charts = std::move(charts);
-  write_report(o.path, page);
-}
-
 }  // namespace foglab::cli

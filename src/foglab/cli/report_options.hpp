@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foglab/cli/common.hpp"
-#include "foglab/cli/progress.hpp"
+#include "foglab/io/progress.hpp"
 #include "foglab/report/report_page.hpp"
 
 namespace foglab::cli {
@@ -28,10 +28,5 @@ void check_report_option(const ReportOptions& options);
 // The progress reporter for `command` with these options (nullptr: silent).
 std::unique_ptr<Progress> make_command_progress(const std::string& command, double total, const std::string& unit,
                                                 const CommonOptions& common, const ReportOptions& report);
-
-// Writes the report when --report was given: the page titled `title` with the command's --json object and charts.
-void write_command_report(const ReportOptions& options, const std::string& command, const std::string& title,
-                          nlohmann::ordered_json config, const nlohmann::ordered_json& result,
-                          std::vector<Chart> charts);
 
 }  // namespace foglab::cli

@@ -8,10 +8,7 @@
 #include "foglab/cli/common.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
-#include "foglab/cli/run_time_estimate.hpp"
 #include "foglab/config/derived.hpp"
-#include "foglab/core/constants.hpp"
-#include "foglab/core/error.hpp"
 #include "foglab/core/quantity.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/constant_rate_run.hpp"
@@ -60,7 +57,7 @@ int run_simulate_cli(const SimulateCliOptions& o) {
   if (progress) progress->finish();
   const nlohmann::ordered_json j = to_json(r);
   if (charts) {
-    write_command_report(o.report, "simulate",
+    write_command_report(o.report.path, "simulate",
                          fmt::format("foglab simulate: {}, {:.6g} deg/h applied, {} engine", config.name,
                                      j["applied_rate_deg_per_h"].get<double>(), o.engine),
                          config_to_json(config), j, charts->charts());

@@ -141,6 +141,28 @@ void read_pair_tables(const toml::node& node, const std::string& file, const std
   }
 }
 
+// axes = ["x.toml", "y.toml", "z.toml"]: three gyro configs, relative paths from the board file's folder.
+void read_axes(const toml::node& axes, const std::string& file, const std::string& base_dir, BoardConfig& b) {
+  const toml::array* list = axes.as_array();
+  if (list == nullptr || list->size() != kBoardAxes) {
+    throw InputError(located_message(file, line_of(axes), "axes", "expected three gyro config paths"));
+  }
+  for (int i = 0; i < kBoardAxes; ++i) {
+    const toml::node& p = *list->get(static_cast<std::size_t>(i));
+    const std::string key = "axes[" + std::to_string(i) + "]";
+    if (!p.is_string()) throw InputError(located_message(file, line_of(p), key, "expected a string"));
+    std::filesystem::path path(**p.as_string());
+    if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+    const std::string resolved = path.lexically_normal().string();
+    std::error_code ec;  // a symlink loop or a bad path is this message, not a filesystem_error
+    if (!std::filesystem::is_regular_file(resolved, ec)) {
+      throw InputError(located_message(file, line_of(p), key, "cannot open the axis config " + resolved));
+    }
+    b.axis_paths[static_cast<std::size_t>(i)] = resolved;
+    b.axes[static_cast<std::size_t>(i)] = load_gyro_config(resolved);  // its errors name the axis file
+  }
+}
+
 }  // namespace
 
 BoardConfig parse_board_config(std::string_view toml_text, const std::string& file, const std::string& base_dir) {
@@ -165,24 +187,7 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
 
   const toml::node* axes = root.get("axes");
   if (axes == nullptr) throw InputError(located_message(file, 0, "axes", "required key is missing"));
-  const toml::array* list = axes->as_array();
-  if (list == nullptr || list->size() != kBoardAxes) {
-    throw InputError(located_message(file, line_of(*axes), "axes", "expected three gyro config paths"));
-  }
-  for (int i = 0; i < kBoardAxes; ++i) {
-    const toml::node& p = *list->get(static_cast<std::size_t>(i));
-    const std::string key = "axes[" + std::to_string(i) + "]";
-    if (!p.is_string()) throw InputError(located_message(file, line_of(p), key, "expected a string"));
-    std::filesystem::path path(**p.as_string());
-    if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
-    const std::string resolved = path.lexically_normal().string();
-    std::error_code ec;  // a symlink loop or a bad path is this message, not a filesystem_error
-    if (!std::filesystem::is_regular_file(resolved, ec)) {
-      throw InputError(located_message(file, line_of(p), key, "cannot open the axis config " + resolved));
-    }
-    b.axis_paths[static_cast<std::size_t>(i)] = resolved;
-    b.axes[static_cast<std::size_t>(i)] = load_gyro_config(resolved);  // its errors name the axis file
-  }
+  read_axes(*axes, file, base_dir, b);
 
   const toml::node* xt_node = root.get("crosstalk");
   if (xt_node == nullptr) throw InputError(located_message(file, 0, "crosstalk", "required section is missing"));

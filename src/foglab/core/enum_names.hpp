@@ -4,8 +4,11 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <utility>
+
+#include "foglab/core/error.hpp"
 
 namespace foglab {
 
@@ -27,6 +30,15 @@ std::optional<E> enum_from_name(std::string_view name) {
     if (n == name) return v;
   }
   return std::nullopt;
+}
+
+// The value named `text`; InputError("<option>: '<text>' is not one of a, b, c") otherwise.
+template <class E>
+E parse_enum(std::string_view text, std::string_view option) {
+  if (const auto v = enum_from_name<E>(text)) return *v;
+  std::string names;
+  for (const auto& [n, v] : enum_names(E{})) names += (names.empty() ? "" : ", ") + std::string(n);
+  throw InputError(std::string(option) + ": '" + std::string(text) + "' is not one of " + names);
 }
 
 }  // namespace foglab

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <memory>
 #include <type_traits>
 
@@ -147,17 +148,10 @@ class Search {
   int tail_count_ = 0;
 };
 
+// The loop's time constant: settle at the centre, step a fifth of the range (up to `hi_end`) and time the output's
+// decay to 1/e; a smaller step after a reset. Returns {time constant, the step that locked}.
 template <class Engine>
-AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o) {
-  const DerivedQuantities d = derive(c);
-  const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
-  // The search range in input rates; its centre is taken to lie inside the band.
-  const double lo_end = std::min(o.from_rad_per_s, o.to_rad_per_s) + offset;
-  const double hi_end = std::max(o.from_rad_per_s, o.to_rad_per_s) + offset;
-  const double center = 0.5 * (lo_end + hi_end);
-  Search<Engine> s(c, o);
-
-  // 1. The time constant: settle at the centre, step a fifth of the range up and time the output's decay to 1/e.
+std::pair<double, double> measure_time_constant(Search<Engine>& s, double center, double hi_end) {
   s.dwell(center, 50.0 * s.output_period_s(), false, "start at the centre");
   double step = 0.2 * (hi_end - center);
   double t_lock = 0.0;
@@ -181,6 +175,24 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
     }
   }
   if (t_lock == 0.0) throw InputError("adaptive search: no lock found near the centre of the search range");
+  return {t_lock, step};
+}
+
+template <class Engine>
+AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o) {
+  const DerivedQuantities d = derive(c);
+  const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
+  // The search range in input rates; its centre is taken to lie inside the band.
+  const double lo_end = std::min(o.from_rad_per_s, o.to_rad_per_s) + offset;
+  const double hi_end = std::max(o.from_rad_per_s, o.to_rad_per_s) + offset;
+  const double center = 0.5 * (lo_end + hi_end);
+  Search<Engine> s(c, o);
+
+  // 1. The time constant.
+  // (Plain variables, not structured bindings: the lambdas below capture them, which clang 14 refuses for bindings.)
+  const std::pair<double, double> time_constant = measure_time_constant(s, center, hi_end);
+  const double t_lock = time_constant.first;
+  const double step = time_constant.second;
   s.result.time_constant_s = t_lock;
   s.dwell(center + step, 16.0 * s.output_period_s(), false, "read");
 

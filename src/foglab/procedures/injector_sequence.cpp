@@ -1,7 +1,9 @@
 #include "foglab/procedures/injector_sequence.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -13,6 +15,32 @@
 #include "foglab/stimulus/sigma_delta_injector.hpp"
 
 namespace foglab {
+namespace {
+
+// The format an extension names, if any.
+std::optional<InjectFormat> format_of_extension(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".csv") return InjectFormat::kCsv;
+  if (ext == ".npy") return InjectFormat::kNpy;
+  if (ext == ".c" || ext == ".h") return InjectFormat::kC;
+  if (ext == ".hex" || ext == ".mem") return InjectFormat::kHex;
+  return std::nullopt;
+}
+
+}  // namespace
+
+InjectFormat inject_format_for(const std::string& out_path, std::optional<InjectFormat> asked) {
+  const std::optional<InjectFormat> by_name = out_path.empty() ? std::nullopt : format_of_extension(out_path);
+  if (by_name && asked && *asked != *by_name) {
+    throw InputError(fmt::format("--format {}: --out {} names the {} format", enum_to_name(*asked), out_path,
+                                 enum_to_name(*by_name)));
+  }
+  const InjectFormat format = by_name.value_or(asked.value_or(InjectFormat::kCsv));
+  if (format == InjectFormat::kNpy && by_name != InjectFormat::kNpy) {
+    throw InputError("--format npy: needs --out FILE.npy");
+  }
+  return format;
+}
 
 InjectResult run_inject(const GyroConfig& config, const InjectOptions& o) {
   const DerivedQuantities d = derive(config);

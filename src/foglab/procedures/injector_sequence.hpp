@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -60,6 +61,11 @@ struct InjectResult {
     if (!out_path.empty()) v("out", out_path, {.doc = "written to", .summary = true});
   }
 };
+
+// The format to write: out_path's extension decides when it names one (.csv, .npy; .hex and .mem for $readmemh; .h
+// and .c), and an `asked` format that differs is refused (InputError "--format F: --out P names the G format");
+// another extension (or no file) takes `asked`, else csv. npy is binary: only into an .npy file.
+InjectFormat inject_format_for(const std::string& out_path, std::optional<InjectFormat> asked);
 
 // InputError (naming --rate, --taus, --format) for a rate beyond the DAC's half range, taus outside [1, 1e8], or
 // npy without an out_path; then writes the sequence.

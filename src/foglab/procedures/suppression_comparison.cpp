@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include <fmt/format.h>
+
+#include "foglab/config/derived.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/quantity.hpp"
 #include "foglab/loop/engine_kind.hpp"
 
 namespace foglab {
@@ -30,7 +35,62 @@ bool method_config(const std::string& name, GyroConfig& c, EngineKind engine, st
   return true;
 }
 
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
 }  // namespace
+
+SuppressionCompareOptions suppression_options_from(const SuppressionArguments& a, GyroConfig& base) {
+  if (!a.jump_interval.empty()) {
+    // The jumps fall on transit-time boundaries, round(T_j / tau) >= 2 of them apart (the engine's rule); at most
+    // the config key's 1e4 s (phase jumps rarer than that suppress nothing over any run).
+    const double tau = derive(base).tau_s;
+    const double t = parse_duration_s(a.jump_interval, "--jump-interval");
+    if (!(std::round(t / tau) >= 2.0 && t <= 1e4)) {
+      throw InputError(fmt::format("--jump-interval: must lie in [{:.6g}, 1e4] s (at least two transit times)",
+                                   2.0 * tau));
+    }
+    base.suppression.jump_interval_s = t;
+  }
+  if (a.dither_amplitude_rad) {
+    if (!(*a.dither_amplitude_rad > 0.0 && *a.dither_amplitude_rad <= 3.0)) {
+      throw InputError("--dither-amplitude: must lie in (0, 3] rad");
+    }
+    base.suppression.dither_amplitude_rad = *a.dither_amplitude_rad;
+  }
+  if (a.dither_frequency_hz) {
+    if (!(*a.dither_frequency_hz > 0.0 && *a.dither_frequency_hz <= 1e7)) {
+      throw InputError("--dither-frequency: must lie in (0, 1e7] Hz");
+    }
+    base.suppression.dither_frequency_hz = *a.dither_frequency_hz;
+  }
+  SuppressionCompareOptions opt;
+  SuppressionEvalOptions& eval = opt.eval;
+  eval.engine = parse_enum<EngineKind>(a.engine, "--engine");
+  // Each level's settle and dwell, and the noise run: positive and at most 1e7 s of gyro time (as deadband's sweep).
+  auto duration = [](const std::string& text, const char* name, double min_s, const char* range) {
+    const double t = parse_duration_s(text, name);
+    if (!(t >= min_s && t > 0.0) || !(t <= 1e7)) throw InputError(std::string(name) + ": must lie in " + range);
+    return t;
+  };
+  if (!a.settle.empty()) eval.settle_s = duration(a.settle, "--settle", 0.0, "(0, 1e7] s");
+  if (!a.dwell.empty()) eval.dwell_s = duration(a.dwell, "--dwell", 0.0, "(0, 1e7] s");
+  // ADEV at 1 s needs a few seconds of noise run.
+  eval.noise_duration_s = duration(a.noise_duration, "--noise-duration", 4.0, "[4, 1e7] s");
+  opt.methods = split_list(a.methods);
+  if (a.methods_given && (opt.methods.empty() || a.methods.front() == ',' || a.methods.back() == ',' ||
+                          a.methods.find(",,") != std::string::npos)) {
+    throw InputError("--methods: an empty method name in \"" + a.methods + "\"");
+  }
+  return opt;
+}
 
 std::vector<std::string> suppression_methods(const SuppressionCompareOptions& o) {
   std::vector<std::string> names = o.methods;

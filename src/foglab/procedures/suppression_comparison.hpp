@@ -23,6 +23,23 @@ struct SuppressionCompareOptions {
   SuppressionEvalOptions eval;
 };
 
+// The comparison's options as text, as the CLI's options and the Python keywords give them ("" / empty: not given).
+struct SuppressionArguments {
+  std::string methods;  // comma-separated
+  bool methods_given = false;
+  std::string jump_interval;  // s unless suffixed
+  std::optional<double> dither_amplitude_rad;
+  std::optional<double> dither_frequency_hz;
+  std::string engine = "phase";
+  std::string settle;  // per level, s unless suffixed
+  std::string dwell;
+  std::string noise_duration = "100";
+};
+
+// The options, with the method parameters given overriding `base`'s [suppression]; InputError naming the option
+// (--jump-interval, --dither-amplitude, ...) for a value out of its range.
+SuppressionCompareOptions suppression_options_from(const SuppressionArguments& arguments, GyroConfig& base);
+
 struct MethodComparison {
   std::string method;
   bool measured = false;

@@ -118,7 +118,9 @@ SuppressionDesign suppression_design(const GyroConfig& config, EngineKind engine
   return d;
 }
 
-SuppressionCost evaluate_suppression(const GyroConfig& config_in, const SuppressionEvalOptions& o) {
+namespace {
+
+void check_eval_options(const SuppressionEvalOptions& o) {
   if (o.inner_fractions.empty()) throw InputError("suppression: at least one in-band level is needed");
   for (double f : o.inner_fractions) {
     if (!(std::abs(f) < 1.0) || f == 0.0) throw InputError("suppression: in-band levels need 0 < |f| < 1");
@@ -127,6 +129,68 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
     if (!(std::abs(f) > 1.0) || std::abs(f) > 1e4) throw InputError("suppression: outer levels need 1 < |f| <= 1e4");
   }
   if (!(o.response_rate_hz > 0.0)) throw InputError("suppression: the response rate must be positive");
+}
+
+// The settling time of the response at the in-band level `run` (input step `step` = f h from the centre, final
+// gain `gain`): when the group-mean response first comes within 1/e of the first group's distance to the gain.
+double settling_time_s(const LevelRun& run, const LevelRun& centre, double gain, double step,
+                       const DerivedQuantities& der) {
+  // Mean over groups of g output samples spanning at least 50 injector steps (one LSB every
+  // tau Omega_LSB / |f h|), so that the staircase's lumps do not pass for the response.
+  const double group_s = std::max(der.output_period_s, 50.0 * der.tau_s * der.lsb_rate_rad_per_s / std::abs(step));
+  const auto g = static_cast<std::size_t>(std::ceil(group_s / der.output_period_s - 1e-9));
+  const std::size_t n = std::min(run.response.size(), centre.response.size()) / g;
+  auto response = [&](std::size_t i) {
+    double sum = 0.0;
+    for (std::size_t q = i * g; q < (i + 1) * g; ++q) sum += run.response[q] - centre.response[q];
+    return sum / static_cast<double>(g) / step;
+  };
+  const double first = response(0);
+  const double limit = std::abs(first - gain) / std::exp(1.0);
+  // The groups' scatter over the second half of the settling record: a first group within 3 of it of the
+  // final value has settled already (a crossing found in the scatter would time the noise).
+  double sum = 0.0;
+  double sum2 = 0.0;
+  for (std::size_t q = n / 2; q < n; ++q) {
+    sum += response(q);
+    sum2 += response(q) * response(q);
+  }
+  const double half = static_cast<double>(n - n / 2);
+  const double scatter = n >= 4 ? std::sqrt(std::max(sum2 / half - (sum / half) * (sum / half), 0.0)) : 0.0;
+  std::size_t i = 0;
+  if (std::abs(first - gain) > 3.0 * scatter) {
+    while (i + 1 < n && std::abs(response(i) - gain) > limit) ++i;
+  }
+  return (static_cast<double>(i) + 0.5) * static_cast<double>(g) * der.output_period_s;
+}
+
+// The closed forms of the linear model, where they exist (NaN elsewhere): the in-band gain and the added ARW of
+// phase jumps (x = k T_j / tau: gain (1 - e^-x) / x), of the zero-mean 2 pi modulation (gain 1) and of none (gain 0).
+void linear_theory(const GyroConfig& config, const DerivedQuantities& der, SuppressionCost& cost) {
+  cost.gain_theory = kNaN;
+  cost.arw_theory_rad_per_sqrt_s = kNaN;
+  if (config.crosstalk.model == CrosstalkModel::kLinear) {
+    const double k = config.crosstalk.k;
+    if (config.suppression.method == SuppressionMethod::kPhaseJumps) {
+      const double jump_s = std::round(config.suppression.jump_interval_s / der.tau_s) * der.tau_s;
+      const double x = k * jump_s / der.tau_s;
+      cost.gain_theory = -std::expm1(-x) / x;
+      cost.arw_theory_rad_per_sqrt_s =
+          kTwoPi / std::sqrt(12.0) * -std::expm1(-x) * der.tau_s / der.sagnac_scale_s / std::sqrt(jump_s);
+    } else if (config.suppression.method == SuppressionMethod::kZeroMean2Pi) {
+      cost.gain_theory = 1.0;
+      cost.arw_theory_rad_per_sqrt_s = kTwoPi * k * std::sqrt(1.0 / 6.0) * std::sqrt(der.tau_s) / der.sagnac_scale_s;
+    } else if (config.suppression.method == SuppressionMethod::kNone) {
+      cost.gain_theory = 0.0;
+      cost.arw_theory_rad_per_sqrt_s = 0.0;
+    }
+  }
+}
+
+}  // namespace
+
+SuppressionCost evaluate_suppression(const GyroConfig& config_in, const SuppressionEvalOptions& o) {
+  check_eval_options(o);
   const SuppressionDesign design = suppression_design(config_in, o.engine);
   const bool sample = o.engine == EngineKind::kSample;
   auto level = [&](const GyroConfig& cfg, double rate, double earth_rate, std::int64_t settle_steps,
@@ -178,33 +242,7 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
       response_done = true;
       cost.adev_1s_rad_per_s = adev_at_1s(run.dwell, der.output_period_s);
       cost.arw_rad_per_sqrt_s = cost.adev_1s_rad_per_s;  // x sqrt(1 s)
-      // Mean over groups of g output samples spanning at least 50 injector steps (one LSB every
-      // tau Omega_LSB / |f h|), so that the staircase's lumps do not pass for the response.
-      const double group_s = std::max(der.output_period_s, 50.0 * der.tau_s * der.lsb_rate_rad_per_s / std::abs(f * h));
-      const auto g = static_cast<std::size_t>(std::ceil(group_s / der.output_period_s - 1e-9));
-      const std::size_t n = std::min(run.response.size(), centre.response.size()) / g;
-      auto response = [&](std::size_t i) {
-        double sum = 0.0;
-        for (std::size_t q = i * g; q < (i + 1) * g; ++q) sum += run.response[q] - centre.response[q];
-        return sum / static_cast<double>(g) / (f * h);
-      };
-      const double first = response(0);
-      const double limit = std::abs(first - r.gain) / std::exp(1.0);
-      // The groups' scatter over the second half of the settling record: a first group within 3 of it of the
-      // final value has settled already (a crossing found in the scatter would time the noise).
-      double sum = 0.0;
-      double sum2 = 0.0;
-      for (std::size_t q = n / 2; q < n; ++q) {
-        sum += response(q);
-        sum2 += response(q) * response(q);
-      }
-      const double half = static_cast<double>(n - n / 2);
-      const double scatter = n >= 4 ? std::sqrt(std::max(sum2 / half - (sum / half) * (sum / half), 0.0)) : 0.0;
-      std::size_t i = 0;
-      if (std::abs(first - r.gain) > 3.0 * scatter) {
-        while (i + 1 < n && std::abs(response(i) - r.gain) > limit) ++i;
-      }
-      cost.settling_time_s = (static_cast<double>(i) + 0.5) * static_cast<double>(g) * der.output_period_s;
+      cost.settling_time_s = settling_time_s(run, centre, r.gain, f * h, der);
     }
   }
   for (double f : o.outer_fractions) {
@@ -213,24 +251,7 @@ SuppressionCost evaluate_suppression(const GyroConfig& config_in, const Suppress
     cost.outer.push_back(reading(f, run));
   }
 
-  cost.gain_theory = kNaN;
-  cost.arw_theory_rad_per_sqrt_s = kNaN;
-  if (config.crosstalk.model == CrosstalkModel::kLinear) {
-    const double k = config.crosstalk.k;
-    if (config.suppression.method == SuppressionMethod::kPhaseJumps) {
-      const double jump_s = std::round(config.suppression.jump_interval_s / der.tau_s) * der.tau_s;
-      const double x = k * jump_s / der.tau_s;
-      cost.gain_theory = -std::expm1(-x) / x;
-      cost.arw_theory_rad_per_sqrt_s =
-          kTwoPi / std::sqrt(12.0) * -std::expm1(-x) * der.tau_s / der.sagnac_scale_s / std::sqrt(jump_s);
-    } else if (config.suppression.method == SuppressionMethod::kZeroMean2Pi) {
-      cost.gain_theory = 1.0;
-      cost.arw_theory_rad_per_sqrt_s = kTwoPi * k * std::sqrt(1.0 / 6.0) * std::sqrt(der.tau_s) / der.sagnac_scale_s;
-    } else if (config.suppression.method == SuppressionMethod::kNone) {
-      cost.gain_theory = 0.0;
-      cost.arw_theory_rad_per_sqrt_s = 0.0;
-    }
-  }
+  linear_theory(config, der, cost);
   return cost;
 }
 

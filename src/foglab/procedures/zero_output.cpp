@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "foglab/core/median.hpp"
 
@@ -23,6 +25,26 @@ double slope(const SweepRecord& r, std::size_t i0, std::size_t i1, const std::ve
     sty += (r.time_s[i] - tm) * (y[i] - ym);
   }
   return stt > 0.0 ? sty / stt : 0.0;
+}
+
+// The first longest run of consecutive i in [0, n) with in_run(i): {start, length} ({0, 0} when none).
+template <class P>
+std::pair<std::size_t, std::size_t> longest_run(std::size_t n, P in_run) {
+  std::size_t best_start = 0, best_len = 0;
+  for (std::size_t i = 0; i < n;) {
+    if (!in_run(i)) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < n && in_run(j)) ++j;
+    if (j - i > best_len) {
+      best_len = j - i;
+      best_start = i;
+    }
+    i = j;
+  }
+  return {best_start, best_len};
 }
 
 }  // namespace
@@ -50,19 +72,7 @@ ZeroOutputReading read_zero_output(const SweepRecord& r, double slope_fraction) 
   for (std::int64_t c : r.resets) any_reset = any_reset || c > 0;
   if (r.resets.size() == n && any_reset) {
     // Longest run of blocks without a reset, strictly between two resets (or a record end).
-    for (std::size_t i = 0; i < n;) {
-      if (r.resets[i] > 0) {
-        ++i;
-        continue;
-      }
-      std::size_t j = i;
-      while (j < n && r.resets[j] == 0) ++j;
-      if (j - i > best_len) {
-        best_len = j - i;
-        best_start = i;
-      }
-      i = j;
-    }
+    std::tie(best_start, best_len) = longest_run(n, [&r](std::size_t i) { return r.resets[i] == 0; });
     z.from_resets = true;
     lo_bound = best_start;
     hi_bound = best_start + best_len;
@@ -84,19 +94,7 @@ ZeroOutputReading read_zero_output(const SweepRecord& r, double slope_fraction) 
       const double s = slope(r, i - w / 2, i - w / 2 + w, r.output_rad_per_s);
       locked[i] = std::abs(s) < slope_fraction * s_abs;
     }
-    for (std::size_t i = 0; i < n;) {
-      if (!locked[i]) {
-        ++i;
-        continue;
-      }
-      std::size_t j = i;
-      while (j < n && locked[j]) ++j;
-      if (j - i > best_len) {
-        best_len = j - i;
-        best_start = i;
-      }
-      i = j;
-    }
+    std::tie(best_start, best_len) = longest_run(n, [&locked](std::size_t i) { return locked[i] != 0; });
   }
   if (best_len < 4) return z;
   z.core_first = best_start;

@@ -196,4 +196,17 @@ void write_report(const std::string& path, const ReportPage& page) {
   file.commit();
 }
 
+void write_command_report(const std::string& path, const std::string& command, const std::string& title,
+                          nlohmann::ordered_json config, const nlohmann::ordered_json& result,
+                          std::vector<Chart> charts) {
+  if (path.empty()) return;
+  ReportPage page;
+  page.command = command;
+  page.title = title;
+  page.config = std::move(config);
+  page.result = result;
+  page.charts = std::move(charts);
+  write_report(path, page);
+}
+
 }  // namespace foglab

@@ -75,6 +75,11 @@ void check_report_path(const std::string& path);
 // Writes the page atomically (io/atomic_file.hpp).
 void write_report(const std::string& path, const ReportPage& page);
 
+// A command's page (titled `title`, with its --json object and charts) written to `path`; nothing when path is "".
+void write_command_report(const std::string& path, const std::string& command, const std::string& title,
+                          nlohmann::ordered_json config, const nlohmann::ordered_json& result,
+                          std::vector<Chart> charts);
+
 // The foglab version the page carries.
 std::string foglab_version();
 

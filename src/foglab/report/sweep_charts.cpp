@@ -131,4 +131,20 @@ std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult&
   return charts;
 }
 
+Chart adaptive_dwell_chart(const AdaptiveSearchResult& a) {
+  Chart c =
+      make_chart("dwells", "Dwell levels of the adaptive edge search", "gyro time at the dwell's start (s)",
+                 "input rate (deg/h)");
+  std::vector<double> level;
+  double t = 0.0;
+  for (const Dwell& d : a.dwells) {
+    c.x.push_back(t);
+    level.push_back(rad_per_s_to_deg_per_h(d.input_rad_per_s));
+    t += d.duration_s;
+  }
+  c.add("dwell input rate", level, "points");
+  c.caption = "Each dwell holds the input at one level and tells locked from not; the brackets close on the edges.";
+  return c;
+}
+
 }  // namespace foglab

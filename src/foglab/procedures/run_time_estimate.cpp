@@ -1,13 +1,11 @@
-#include "foglab/cli/run_time_estimate.hpp"
-
-#include <iostream>
+#include "foglab/procedures/run_time_estimate.hpp"
 
 #include <fmt/format.h>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/core/error.hpp"
 
-namespace foglab::cli {
+namespace foglab {
 namespace {
 
 // "42 s", "7.5 min", "3.1 h", "2.4 days".
@@ -25,13 +23,8 @@ double estimated_run_s(double transit_times, EngineKind engine, const GyroConfig
   return transit_times * static_cast<double>(config.sample.samples_per_tau) / kSampleSamplesPerS;
 }
 
-void add_allow_long_option(CLI::App& app, bool& allow_long) {
-  app.add_flag("--allow-long", allow_long,
-               fmt::format("run even when the estimated run time exceeds {:g} h", kMaxRunWithoutConsent_s / 3600.0));
-}
-
-void check_run_time(const std::string& command, const std::string& option, double transit_times, EngineKind engine,
-                    const GyroConfig& config, bool allow_long, bool quiet) {
+std::optional<std::string> check_run_time_consent(const std::string& option, double transit_times, EngineKind engine,
+                                                  const GyroConfig& config, bool allow_long) {
   const double run_s = estimated_run_s(transit_times, engine, config);
   const double gyro_s = transit_times * derive(config).tau_s;
   const char* name = engine == EngineKind::kPhase ? "phase" : "sample";
@@ -43,11 +36,9 @@ void check_run_time(const std::string& command, const std::string& option, doubl
                                  option, gyro_s, human_duration(run_s), name, cap_gyro_s,
                                  human_duration(kMaxRunWithoutConsent_s)));
   }
-  if (run_s > kAnnounceRun_s && !quiet) {
-    std::cerr << fmt::format("foglab {}: {:.6g} s of gyro time ({:.4g} transit times): estimated run time {} on the "
-                             "{} engine\n",
-                             command, gyro_s, transit_times, human_duration(run_s), name);
-  }
+  if (!(run_s > kAnnounceRun_s)) return std::nullopt;
+  return fmt::format("{:.6g} s of gyro time ({:.4g} transit times): estimated run time {} on the {} engine", gyro_s,
+                     transit_times, human_duration(run_s), name);
 }
 
-}  // namespace foglab::cli
+}  // namespace foglab

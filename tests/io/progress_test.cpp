@@ -1,13 +1,13 @@
-// The progress line of cli/progress.hpp with an injected clock: silent for the first 2 s, then at most one line per
+// The progress line of io/progress.hpp with an injected clock: silent for the first 2 s, then at most one line per
 // 0.2 s, each "label: f %, rate unit/s, t s left" with f = done / total, rate = done / elapsed and
 // t = (total - done) / rate; finish() ends the line only when one was drawn. And when it shows at all.
-#include "foglab/cli/progress.hpp"
+#include "foglab/io/progress.hpp"
 
 #include <sstream>
 
 #include <gtest/gtest.h>
 
-namespace foglab::cli {
+namespace foglab {
 namespace {
 
 TEST(Progress, LineHasFractionRateAndTimeLeft) {
@@ -67,4 +67,4 @@ TEST(Progress, ShownOnATerminalUnlessJsonOrQuietOrForced) {
 }
 
 }  // namespace
-}  // namespace foglab::cli
+}  // namespace foglab

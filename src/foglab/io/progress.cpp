@@ -1,4 +1,4 @@
-#include "foglab/cli/progress.hpp"
+#include "foglab/io/progress.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-namespace foglab::cli {
+namespace foglab {
 
 std::string progress_line(const std::string& label, double done, double total, const std::string& unit,
                           double elapsed_s) {
@@ -65,4 +65,4 @@ std::unique_ptr<Progress> make_progress(const std::string& label, double total, 
   return std::make_unique<Progress>(label, total, unit, std::cerr, steady_clock_s);
 }
 
-}  // namespace foglab::cli
+}  // namespace foglab

@@ -4,18 +4,17 @@
 // R_phase = 2e7 steps/s and R_sample = 2e7 samples/s are about a third of the engines' single-core throughput in
 // bench/ (BM_PhaseEngine with noise 6.9e7 steps/s, BM_SampleEngine 8.3e7 samples/s): the estimate errs long on a
 // slower or busy machine. Policy: an hours-long run is deliberate, never the accident of a mistyped unit.
-//  - estimated beyond kAnnounceRun_s (60 s): the estimate goes to stderr before the run starts (not with --quiet);
+//  - estimated beyond kAnnounceRun_s (60 s): the estimate is announced (the CLI prints it on stderr, not with --quiet);
 //  - estimated beyond kMaxRunWithoutConsent_s (1 h): refused, exit 2 naming the option, unless --allow-long.
 #pragma once
 
+#include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "foglab/config/gyro_config.hpp"
-#include "foglab/loop/characterize.hpp"
+#include "foglab/loop/engine_kind.hpp"
 
-namespace foglab::cli {
+namespace foglab {
 
 inline constexpr double kPhaseStepsPerS = 2e7;
 inline constexpr double kSampleSamplesPerS = 2e7;
@@ -24,12 +23,10 @@ inline constexpr double kMaxRunWithoutConsent_s = 3600.0;
 
 double estimated_run_s(double transit_times, EngineKind engine, const GyroConfig& config);
 
-// Adds --allow-long to `app`.
-void add_allow_long_option(CLI::App& app, bool& allow_long);
-
 // Applies the policy to a run of `transit_times` on `engine`: throws InputError("<option>: ...") when it is too long
-// for consent, prints the estimate on stderr ("foglab <command>: ...") when it is long and not `quiet`.
-void check_run_time(const std::string& command, const std::string& option, double transit_times, EngineKind engine,
-                    const GyroConfig& config, bool allow_long, bool quiet);
+// for consent (allow_long false); returns the announcement ("<gyro s> s of gyro time (...): estimated run time ...")
+// when the run is long enough to announce.
+std::optional<std::string> check_run_time_consent(const std::string& option, double transit_times, EngineKind engine,
+                                                  const GyroConfig& config, bool allow_long);
 
-}  // namespace foglab::cli
+}  // namespace foglab

@@ -13,7 +13,7 @@
 #include <ostream>
 #include <string>
 
-namespace foglab::cli {
+namespace foglab {
 
 class Progress {
  public:
@@ -53,4 +53,4 @@ double steady_clock_s();
 std::unique_ptr<Progress> make_progress(const std::string& label, double total, const std::string& unit, bool forced,
                                         bool quiet, bool json);
 
-}  // namespace foglab::cli
+}  // namespace foglab

@@ -1,0 +1,74 @@
+// Reading a gyro's rate log (`allan`, `analyze`, the Python package): which columns (by name or 0-based index), the
+// rate unit, the nominal sample rate, and the bounds every value is checked against as its row is read.
+// Column defaults follow the simulator's trace (SPEC.md "Output trace columns"): time_s, rate_deg_per_h,
+// applied_deg_per_h; a log with a single column uses it as the rate. Error messages name the CLI's options
+// (--rate-col, ...), which are the Python keywords' names too.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foglab/analysis/sweep_log.hpp"
+#include "foglab/io/log_reader.hpp"
+
+namespace foglab {
+
+// The bounds on a log's values, checked as each row is read (LogReader::bound_values) so that a finite but absurd
+// value is a bad row naming file:line:column instead of an overflow downstream.
+// Rates, after conversion to deg/h: 1e9 deg/h is 2.8e5 deg/s (770 rev/s), two orders above the fastest gyros and
+// rate tables (~1e3 deg/s). The Allan arithmetic stays finite far beyond it: the integrated angle of N samples is at
+// most N * 1e9 * tau0 deg/h s, and its squared differences summed over N terms stay below 1e70 for N = 1e12 rows and
+// tau0 = 1e4 s, against the 1.8e308 of a double.
+inline constexpr double kMaxLogRateDegPerH = 1e9;
+// Times: 1e13 s is 300000 years; a Unix time in seconds is 1.7e9. The time check squares intervals (jitter rms).
+inline constexpr double kMaxLogTimeS = 1e13;
+// A trace's reset count per sample is converted to an integer: it must be exact in a double (2^53).
+inline constexpr double kMaxLogResets = 9007199254740992.0;
+
+// Default max_rows: allan keeps one double per sample and rate column (1e8 rows = 0.8 GB a column); analyze keeps
+// about four (time, output, applied, resets: 32 bytes a row, twice that while a vector grows), so 2e7 rows (~0.6 GB).
+inline constexpr std::size_t kDefaultAllanMaxRows = kDefaultMaxLogRows;
+inline constexpr std::size_t kDefaultAnalyzeMaxRows = 20'000'000;
+
+struct LogOptions {
+  std::string path;
+  std::string rate_col;     // comma-separated list for allan; "" = rate_deg_per_h, or the only column
+  std::string time_col;     // "" = time_s when present, "none" = ignore the time column
+  std::string applied_col;  // analyze: "" = applied_deg_per_h when present
+  std::string units = "deg/h";
+  std::string gyro;         // a gyro config, for units lsb
+  double rate_hz = 0.0;     // nominal sample rate, 0 = from the time column
+  std::size_t max_rows = kDefaultMaxLogRows;
+  std::string profile;      // analyze: a file of time_s, applied_deg_per_h instead of an applied column
+};
+
+// The bound of a rate column in the log's own unit (to_deg_per_h: the factor to deg/h; units: its name).
+ValueBound rate_bound(double to_deg_per_h, const std::string& units);
+ValueBound time_bound();
+
+// The rate-unit factor to deg/h for `units` (lsb needs a gyro config: InputError without one).
+double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path);
+
+// The reader with its columns selected in the order: rate columns, the applied column (when wanted), resets, time.
+struct OpenedLog {
+  std::unique_ptr<LogReader> reader;
+  std::vector<std::size_t> rate_columns;
+  std::optional<std::size_t> applied_column;
+  std::optional<std::size_t> resets_column;  // a simulated trace's `resets`, selected after the applied column
+  std::optional<std::size_t> time_column;
+  double to_deg_per_h = 1.0;         // factor from the log's unit
+  double nominal_interval_s = 0.0;   // 1 / rate_hz, or 0
+};
+
+OpenedLog open_rate_log(const LogOptions& options, bool want_applied, bool allow_several_rates = true);
+
+// A recorded sweep (`analyze LOG`) as a SweepLog in rad/s: the log's output, its applied rate (the column, or the
+// profile's time_s, applied_deg_per_h interpolated onto the log's times by stimulus/rate_profile.hpp
+// PiecewiseLinearRate), its times (the column, or rate_hz) and its `resets`. The profile is read under the log's
+// limits (max_rows, the rate and time bounds). InputError for fewer than 30 samples.
+SweepLog read_sweep_log(const LogOptions& options);
+
+}  // namespace foglab
