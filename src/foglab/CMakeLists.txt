@@ -11,7 +11,7 @@ foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp loop/sa
                  DEPS foglab::plant foglab::stimulus fmt::fmt)
 foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/line_source.cpp io/log_reader.cpp io/delimited_log_reader.cpp io/json_lines_log_reader.cpp
-                 io/npy_log_reader.cpp io/timestamp_check.cpp io/progress.cpp
+                 io/npy_log_reader.cpp io/timestamp_check.cpp io/progress.cpp io/json_check.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/allan_analysis.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/integrated_angle.cpp
@@ -22,7 +22,7 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/board_procedure.cpp procedures/suppression_evaluation.cpp procedures/log_analysis.cpp
                  procedures/constant_rate_run.cpp procedures/injector_sequence.cpp procedures/suppression_comparison.cpp
                  procedures/board_run.cpp procedures/gyro_info.cpp procedures/rate_log.cpp procedures/allan_log.cpp
-                 procedures/run_time_estimate.cpp procedures/rate_arguments.cpp procedures/deadband_arguments.cpp
+                 procedures/run_time_estimate.cpp procedures/rate_arguments.cpp procedures/deadband_arguments.cpp procedures/deadband_plan.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # The layers above are the library, which needs no node_modules. FOGLAB_BUILD_REPORT=OFF stops here: no report layer,
 # no CLI.
@@ -53,7 +53,7 @@ foglab_add_layer(report SOURCES report/envelope_decimator.cpp report/report_page
 target_compile_definitions(foglab_report PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
                  cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp cli/board_command.cpp
-                 cli/suppression_command.cpp cli/report_options.cpp cli/parse_entry.cpp
+                 cli/suppression_command.cpp cli/plan_command.cpp cli/report_options.cpp cli/parse_entry.cpp
                  cli/option_checks.cpp
                  DEPS foglab::loop foglab::io foglab::analysis foglab::procedures foglab::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 # cli_lib is the CLI's option parsing and printing, for the foglab executable and its tests: not installed or exported

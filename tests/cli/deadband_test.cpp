@@ -52,12 +52,10 @@ TEST_F(DeadbandCli, SpecFieldsOfEachMethodAndStrategy) {
   }
   EXPECT_EQ(j["method"], "injected");
   EXPECT_NEAR(j["half_width_deg_per_h"].get<double>(), 36.306, 0.36);
-  // The earth gives a turntable +-11.5 deg/h here, less than this band: the fit must not extrapolate past it.
-  ASSERT_EQ(run("deadband " + gyro_ + " --method turntable --table-rate 10 --span 180 --json --no-points", &out), 0);
-  j = nlohmann::json::parse(out);
-  EXPECT_EQ(j["method"], "turntable");
-  EXPECT_TRUE(j.contains("zero_output_duration_s"));
-  EXPECT_NE(j["half_width_source"], "fit");
+  // The earth gives a turntable +-11.5 deg/h here, less than this band: the turntable cannot measure it, and says so
+  // (once it answered with the earth rate as the half width).
+  EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --table-rate 10 --span 180 --json --no-points", &out), 2);
+  EXPECT_TRUE(out.empty()) << out;
   ASSERT_EQ(run("deadband " + gyro_ + " --strategy adaptive --json", &out), 0);
   j = nlohmann::json::parse(out);
   EXPECT_NEAR(j["half_width_deg_per_h"].get<double>(), 36.306, 0.73);

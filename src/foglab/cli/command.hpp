@@ -23,5 +23,6 @@ Command register_allan(CLI::App& root);
 Command register_analyze(CLI::App& root);
 Command register_board(CLI::App& root);
 Command register_suppression(CLI::App& root);
+Command register_plan(CLI::App& root);
 
 }  // namespace foglab::cli

@@ -1,6 +1,5 @@
 #include "foglab/cli/common.hpp"
 
-#include <cmath>
 #include <iostream>
 #include <limits>
 
@@ -9,25 +8,12 @@
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/io/json_check.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/gyro_info.hpp"
 #include "foglab/procedures/run_time_estimate.hpp"
 
 namespace foglab::cli {
-namespace {
-
-void check_finite(const nlohmann::ordered_json& j, const std::string& where) {
-  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
-    throw InternalError("non-finite number in JSON output at " + where);
-  }
-  if (j.is_object()) {
-    for (const auto& [k, v] : j.items()) check_finite(v, where + "." + k);
-  } else if (j.is_array()) {
-    for (std::size_t i = 0; i < j.size(); ++i) check_finite(j[i], where + "[" + std::to_string(i) + "]");
-  }
-}
-
-}  // namespace
 
 void add_allow_long_option(CLI::App& app, bool& allow_long) {
   app.add_flag("--allow-long", allow_long,
@@ -68,7 +54,7 @@ void add_sweep_options(CLI::App& app, SweepCliOptions& o, const std::string& wha
 }
 
 void print_json(const nlohmann::ordered_json& object) {
-  check_finite(object, "$");
+  check_finite_json(object);
   std::cout << object.dump(2) << '\n';
 }
 

@@ -47,12 +47,7 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   if (progress) opt.progress = [&progress](double done_s, double total_s) { progress->update(done_s, total_s); };
   const DeadbandResult r = run_deadband(config, opt);
   if (progress) progress->finish();
-  if (r.source != BandSource::kFit) {
-    // The best estimate is then only the model-free reading, which noise and the sweep's lag shift: say so.
-    std::cerr << fmt::format("foglab deadband: warning: the swept-model fit failed; the band reported is the {} "
-                             "reading (a slower sweep or a wider --from/--to may let the fit converge)\n",
-                             enum_to_name(r.source));
-  }
+  for (const std::string& w : r.warnings) std::cerr << "foglab deadband: warning: " << w << '\n';
   nlohmann::ordered_json j = to_json(r);
   if (!o.points) j.erase("points");
   write_command_report(o.report.path, "deadband", fmt::format("foglab deadband: {}, {} method", config.name, method),

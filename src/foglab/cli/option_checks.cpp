@@ -1,34 +1,19 @@
 #include "foglab/cli/option_checks.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "foglab/core/quantity.hpp"
 #include "foglab/io/trace_writer.hpp"
 
 namespace foglab::cli {
-namespace {
-
-// The whole of `text` as one decimal number (an optional sign, no spaces, no 0x, no octal); false otherwise.
-template <class T>
-bool parse_exact(const std::string& text, T& value) {
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;  // from_chars takes '-' only
-  if (first == last || (first != text.data() && *first == '-')) return false;
-  const auto [end, ec] = std::from_chars(first, last, value);
-  return ec == std::errc() && end == last;
-}
-
-}  // namespace
-
 CLI::Validator whole_number_in(std::int64_t min, std::int64_t max) {
   const std::string range = fmt::format("must be a whole number in [{}, {}]", min, max);
   return CLI::Validator(
       [min, max, range](std::string& text) {
         std::int64_t v = 0;
-        if (!parse_exact(text, v) || v < min || v > max) return range + " (got '" + text + "')";
+        if (!parse_decimal(text, v) || v < min || v > max) return range + " (got '" + text + "')";
         return std::string();
       },
       fmt::format("INT in [{}, {}]", min, max));
@@ -40,7 +25,7 @@ CLI::Validator number_in(NumberRange r) {
   return CLI::Validator(
       [r, range](std::string& text) {
         double v = 0.0;
-        const bool ok = parse_exact(text, v) && std::isfinite(v) && (r.min_open ? v > r.min : v >= r.min) &&
+        const bool ok = parse_decimal(text, v) && std::isfinite(v) && (r.min_open ? v > r.min : v >= r.min) &&
                         (r.max_open ? v < r.max : v <= r.max);
         return ok ? std::string() : range + " (got '" + text + "')";
       },

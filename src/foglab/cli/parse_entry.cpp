@@ -21,6 +21,7 @@ ParsedCommandLine parse_command_line(int argc, const char* const* argv, const st
       register_analyze(app),
       register_board(app),
       register_suppression(app),
+      register_plan(app),
   };
   if (argc > 1 && argv[1][0] != '-') {
     const std::string name = argv[1];

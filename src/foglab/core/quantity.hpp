@@ -4,9 +4,11 @@
 // and the rate units of log files ("deg/h", "deg/s", "rad/s", "lsb").
 #pragma once
 
+#include <charconv>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace foglab {
 
@@ -26,5 +28,17 @@ double parse_duration_s(std::string_view text, const std::string& what);
 RateUnit parse_rate_unit(std::string_view text, const std::string& what);
 std::optional<RateUnit> rate_unit_from_name(std::string_view name);
 std::string_view rate_unit_name(RateUnit unit);
+
+// The whole of `text` as one decimal number of type T (an optional sign, no spaces, no 0x, no octal, no inf/nan
+// spelled out for integers); false otherwise, `value` then unspecified.
+template <class T>
+bool parse_decimal(std::string_view text, T& value) {
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;  // from_chars takes '-' only
+  if (first == last || (first != text.data() && *first == '-')) return false;
+  const auto [end, ec] = std::from_chars(first, last, value);
+  return ec == std::errc() && end == last;
+}
 
 }  // namespace foglab

@@ -16,6 +16,7 @@
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/sample_engine.hpp"
 #include "foglab/procedures/board_procedure.hpp"
+#include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "foglab/stimulus/turntable.hpp"
 
@@ -221,6 +222,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   }
   r.raw = read_zero_output(r.record);
   r.k_plateau = k_from_plateau(r.raw, d.tau_s);
+  if (const auto band = band_model(c)) r.lag_rad_per_s = std::abs(r.raw.sweep_rate_rad_per_s2) * band->time_constant_s;
 
   SweptLoopModel model(c);
   const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
@@ -294,6 +296,45 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   return r;
 }
 
+namespace {
+
+// A sweep that cannot contain the closed-form band cannot measure it: the injected sweep's input range, or the input
+// range the turntable's span reaches (a table turning about the vertical reaches at most the horizontal earth rate).
+void check_band_reachable(const GyroConfig& c, const DeadbandOptions& o) {
+  const std::optional<BandModel> band = band_model(c);
+  if (!band) return;
+  const double lower = band->center_rad_per_s - band->half_width_rad_per_s;
+  const double upper = band->center_rad_per_s + band->half_width_rad_per_s;
+  const auto dph = [](double x) { return rad_per_s_to_deg_per_h(x); };
+  if (o.method == DeadbandMethod::kInjected) {
+    const double offset = o.true_rate_rad_per_s + derive(c).earth_rate_input_rad_per_s;
+    const double lo = std::min(o.from_rad_per_s, o.to_rad_per_s) + offset;
+    const double hi = std::max(o.from_rad_per_s, o.to_rad_per_s) + offset;
+    if (!(lo < lower && hi > upper)) {
+      throw InputError(fmt::format("--from/--to: the sweep's input [{:.6g}, {:.6g}] deg/h (with the true and the earth "
+                                   "rate) does not contain the gyro's band [{:.6g}, {:.6g}] deg/h (closed form)",
+                                   dph(lo), dph(hi), dph(lower), dph(upper)));
+    }
+    return;
+  }
+  const TurntableRate table(c.site.latitude_deg, 90.0 - 0.5 * o.span_deg, o.table_rate_deg_per_s,
+                            o.tilt_deg + c.mount.axis_elevation_deg);
+  const double a = table.at(0.0);
+  const double b = table.at(o.span_deg / o.table_rate_deg_per_s);
+  if (!(std::min(a, b) < lower && std::max(a, b) > upper)) {
+    const double omega_h = deg_per_h_to_rad_per_s(derive(c).earth_rate_horizontal_deg_per_h);
+    const bool never = !(std::max(std::abs(lower), std::abs(upper)) < omega_h);
+    throw InputError(fmt::format("--method turntable: the table's input [{:.6g}, {:.6g}] deg/h does not contain the "
+                                 "gyro's band [{:.6g}, {:.6g}] deg/h (closed form){}",
+                                 dph(std::min(a, b)), dph(std::max(a, b)), dph(lower), dph(upper),
+                                 never ? fmt::format("; no span can: the horizontal earth rate is {:.6g} deg/h, use "
+                                                     "--method injected", dph(omega_h))
+                                       : std::string("; widen --span")));
+  }
+}
+
+}  // namespace
+
 double sweep_duration_s(const DeadbandOptions& o) {
   return o.method == DeadbandMethod::kInjected ? std::abs(o.to_rad_per_s - o.from_rad_per_s) / o.sweep_rate_rad_per_s2
                                                : o.span_deg / o.table_rate_deg_per_s;
@@ -317,6 +358,7 @@ void check_deadband_options(const GyroConfig& c, const DeadbandOptions& o) {
   } else if (!(o.table_rate_deg_per_s > 0.0) || !(o.span_deg > 0.0)) {
     throw InputError("--table-rate and --span: must be positive");
   }
+  check_band_reachable(c, o);
   const char* option = injected ? "--sweep-rate" : "--table-rate";
   const double sweep_s = sweep_duration_s(o);
   if (!(sweep_s <= 1e7)) {
@@ -365,6 +407,20 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
   r.gyro_time_s = gyro_time_s;
   r.options = o;
   r.options.progress = nullptr;
+  if (r.source != BandSource::kFit) {
+    // The best estimate is then only the model-free reading, which noise and the sweep's lag shift: say so.
+    r.warnings.push_back(fmt::format("the swept-model fit failed; the band reported is the {} reading (a slower "
+                                     "sweep or a wider --from/--to may let the fit converge)",
+                                     enum_to_name(r.source)));
+  }
+  const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
+  if (r.raw.found && r.lag_rad_per_s > 0.1 * raw_half) {
+    r.warnings.push_back(fmt::format("the sweep's lag ({:.3g} deg/h) is {:.0f} % of the half width: the zero-output "
+                                     "reading's exit edge is late by it (lag_corrected_* in the JSON); `foglab plan` gives a "
+                                     "slower {}",
+                                     rad_per_s_to_deg_per_h(r.lag_rad_per_s), 100.0 * r.lag_rad_per_s / raw_half,
+                                     o.method == DeadbandMethod::kInjected ? "--sweep-rate" : "--table-rate"));
+  }
   if (o.method == DeadbandMethod::kTurntable && r.raw.found) {
     const double alpha_deg = 0.5 * (r.raw.end_s - r.raw.start_s) * o.table_rate_deg_per_s;
     r.eq10_half_width_rad_per_s = kEarthRate_rad_per_s * cos_deg(c.site.latitude_deg) * sin_deg(alpha_deg);

@@ -5,8 +5,10 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/core/result_field.hpp"
@@ -48,6 +50,11 @@ struct DeadbandResult {
   std::optional<double> theory_lower_rad_per_s;
   std::optional<double> theory_upper_rad_per_s;
   double eq10_half_width_rad_per_s = 0.0;  // turntable only
+  // The zero-output reading's lag |S| T at the record's sweep rate S and the closed form's T = tau/k
+  // (procedures/deadband_plan.hpp; 0 without a closed form): the exit edge reads late by it.
+  double lag_rad_per_s = 0.0;
+  // What the reader should know before trusting the numbers (the fit failed, the lag is large).
+  std::vector<std::string> warnings;
   // The ramp's diffusion constant estimated from the record's noise (0: no noise seen), and the fit model it chose.
   double diffusion_rad2_per_s = 0.0;
   double arw_estimate_deg_per_sqrt_h = 0.0;  // the ARW that diffusion means: sigma_phi = sqrt(2 D tau) per tau
@@ -118,6 +125,14 @@ struct ZeroOutputView {
     v("k_plateau", r.k_plateau, {.doc = "k from the plateau", .summary = z.found, .digits = 4});
     v("sweep_rate_deg_per_h_per_s", z.sweep_rate_rad_per_s2, deg_per_h("sweep rate", false, 5, "(deg/h)/s"));
     v("block_noise_deg_per_h", z.noise_rad_per_s, rate("block noise"));
+    // The reading with its exit edge (the upper one of a rising sweep) moved back by the lag; the entry edge is
+    // kept (it reads early rather than late: the output nears zero logarithmically before the loop locks).
+    const bool rising = z.sweep_rate_rad_per_s2 >= 0.0;
+    v("lag_deg_per_h", r.lag_rad_per_s, rate("lag of the exit edge (sweep rate x tau/k)", z.found));
+    v("lag_corrected_lower_deg_per_h", z.lower_rad_per_s + (rising ? 0.0 : r.lag_rad_per_s),
+      rate("lag-corrected lower edge", z.found));
+    v("lag_corrected_upper_deg_per_h", z.upper_rad_per_s - (rising ? r.lag_rad_per_s : 0.0),
+      rate("lag-corrected upper edge", z.found));
     v("window_blocks", z.window_blocks, {});
   }
 };
@@ -169,6 +184,7 @@ void DeadbandResult::visit(V& v) const {
   v("theory_lower_deg_per_h", theory_lower_rad_per_s, rate("closed form lower edge", true));
   v("theory_upper_deg_per_h", theory_upper_rad_per_s, rate("closed form upper edge", true));
   v("lsb_rate_deg_per_h", lsb_rate_rad_per_s, rate("LSB rate"));
+  v("warnings", warnings, {});
   v("seed", seed, {});
   v("points", deadband_result_detail::PointsView{record}, {});
 }

@@ -77,6 +77,35 @@ std::string characterization_table(const Characterization& c) {
   return out;
 }
 
+std::string plan_text(const DeadbandPlan& p) {
+  const double dph = kDegPerHPerRadPerS;
+  const BandModel& b = p.band;
+  std::string out = fmt::format("foglab plan: {} (precision {:g} % of the half width)\n", p.gyro, 100.0 * p.precision);
+  out += fmt::format("  band (closed form)  [{:+.6g}, {:+.6g}] deg/h, half width {:.6g} deg/h\n",
+                     dph * (b.center_rad_per_s - b.half_width_rad_per_s),
+                     dph * (b.center_rad_per_s + b.half_width_rad_per_s), dph * b.half_width_rad_per_s);
+  out += fmt::format("  tau/k               {:.4g} s: a sweep at S (deg/h)/s reads the exit edge {:.4g} S deg/h late\n",
+                     b.time_constant_s, b.time_constant_s);
+  out += fmt::format("  noise               ARW {:.3g} deg/sqrt(h): locked ramp spread sigma_R {:.3g} rad, edge scatter "
+                     "{:.3g} deg/h per crossing\n",
+                     p.arw_rad_per_sqrt_s * dph / 60.0, b.sigma_r_rad, dph * b.edge_scatter_rad_per_s);
+  out += fmt::format("  {:<10} {:>16} {:>12} {:>9} {:>11} {:>8} {:>12}\n", "method", "sweep (deg/h)/s", "table deg/s",
+                     "span deg", "lag deg/h", "repeats", "gyro time s");
+  auto cell = [](bool shown, double v) { return shown ? fmt::format("{:.4g}", v) : std::string("-"); };
+  for (const MethodPlan& m : p.methods) {
+    if (!m.possible) {
+      out += fmt::format("  {:<10} not possible: {}\n", enum_to_name(m.method), m.reason);
+      continue;
+    }
+    const bool sweep = m.method != PlanMethod::kAdaptive;
+    const bool table = m.method == PlanMethod::kTurntable;
+    out += fmt::format("  {:<10} {:>16} {:>12} {:>9} {:>11} {:>8} {:>12.4g}\n", enum_to_name(m.method),
+                       cell(sweep, dph * m.sweep_rate_rad_per_s2), cell(table, m.table_rate_deg_per_s),
+                       cell(table, m.span_deg), cell(sweep, dph * m.lag_rad_per_s), m.repeats, m.gyro_time_s);
+  }
+  return out;
+}
+
 std::string allan_axis_text(const AllanAxisResult& a) {
   std::string out = fmt::format("  column '{}', {} samples, tau0 {:.6g} s, mean {:.6g} deg/h\n", a.column, a.samples,
                                 a.tau0_s, a.mean_rate_deg_per_h);
