@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(foglab VERSION 0.1.0 DESCRIPTION "Digital closed-loop fiber-optic gyroscope laboratory" LANGUAGES CXX)
+project(foglab VERSION 0.1.0 DESCRIPTION "Digital closed-loop fiber-optic gyroscope laboratory" LANGUAGES CXX C)
 
 # OFF: the library layers alone, built and installed without node_modules: no report layer, no CLI, no tests or
 # benches that need them (docs/library.md).
@@ -43,6 +43,7 @@ if(FOGLAB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  add_subdirectory(hw)
 endif()
 if(FOGLAB_BUILD_BENCH)
   find_package(benchmark REQUIRED)

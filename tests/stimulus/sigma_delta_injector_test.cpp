@@ -91,5 +91,19 @@ TEST(SigmaDeltaInjector, RateWordSaturatesAndIgnoresNaN) {
   EXPECT_EQ(injector_rate_word(1e300), injector_rate_word(1073741824.0));
 }
 
+TEST(InjectorReferenceCode, FullScaleFollowsTheTrim) {
+  // ref = clamp(2^(R-1) + floor(t / 2^(f-R+1)), 0, 2^R - 1): the full scale (1 + t 2^-f) of mid-scale, R = 16, f = 30.
+  constexpr int kR = 16;
+  constexpr int kF = 30;
+  EXPECT_EQ(injector_reference_code(0, true, kR, kF), 32768u);
+  EXPECT_EQ(injector_reference_code(123456789, false, kR, kF), 32768u);  // not tracking: nominal
+  // +1 % of full scale: t = 0.01 2^30, ref = 32768 (1.01) to the floor of one code.
+  const auto t = static_cast<std::int64_t>(0.01 * 0x1.0p30);
+  EXPECT_EQ(injector_reference_code(t, true, kR, kF), 32768u + 327u);
+  EXPECT_EQ(injector_reference_code(-1, true, kR, kF), 32767u);  // floor, not truncation
+  EXPECT_EQ(injector_reference_code(std::int64_t{1} << 40, true, kR, kF), 65535u);     // clamped high
+  EXPECT_EQ(injector_reference_code(-(std::int64_t{1} << 40), true, kR, kF), 0u);      // clamped low
+}
+
 }  // namespace
 }  // namespace foglab

@@ -14,6 +14,11 @@
 //
 // InjectorDac is the injector's own N-bit DAC register: code_{n+1} = (code_n + step_n) mod 2^N. Its output phase is
 // code LSB (1 + gain_error), so its wrap is exactly 2 pi only when its gain tracks Vpi.
+//
+// injector_reference_code is the V_pi tracking trim of the RTL (hw/rtl/sigma_delta_injector.v): the reference code of
+// the injector DAC, whose full scale is (1 + t 2^-f) times nominal for the gain loop's signed trim t with f fraction
+// bits, the nominal being mid-scale 2^(R-1) of an R-bit reference DAC:
+//   ref = clamp(2^(R-1) + floor(t / 2^(f-R+1)), 0, 2^R - 1) when tracking, else 2^(R-1)      (f >= R - 1)
 #pragma once
 
 #include <cstdint>
@@ -79,5 +84,14 @@ class InjectorDac {
   std::uint64_t mask_;
   std::uint64_t code_ = 0;
 };
+
+constexpr std::uint64_t injector_reference_code(std::int64_t trim, bool track_vpi, int ref_bits,
+                                               int trim_fraction_bits) noexcept {
+  const std::int64_t nominal = std::int64_t{1} << (ref_bits - 1);
+  if (!track_vpi) return static_cast<std::uint64_t>(nominal);
+  const std::int64_t r = nominal + (trim >> (trim_fraction_bits - ref_bits + 1));  // arithmetic shift: floor
+  const std::int64_t top = (std::int64_t{1} << ref_bits) - 1;
+  return static_cast<std::uint64_t>(r < 0 ? 0 : (r > top ? top : r));
+}
 
 }  // namespace foglab
