@@ -47,7 +47,7 @@ class Bench {
   void cycle(bool strobe, bool write, unsigned addr, std::uint32_t data) {
     top_.strobe = strobe;
     top_.wr_en = write;
-    top_.wr_addr = addr;
+    top_.wr_addr = static_cast<std::uint8_t>(addr);
     top_.wr_data = data;
     top_.trim = static_cast<std::uint32_t>(trim_);
     top_.clk = 0;
@@ -100,7 +100,7 @@ class Bench {
 
  private:
   std::uint32_t read(unsigned addr) {
-    top_.rd_addr = addr;
+    top_.rd_addr = static_cast<std::uint8_t>(addr);
     top_.eval();
     return top_.rd_data;
   }

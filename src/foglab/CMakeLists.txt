@@ -21,8 +21,12 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
                  procedures/board_procedure.cpp procedures/suppression_evaluation.cpp procedures/log_analysis.cpp
                  procedures/constant_rate_run.cpp procedures/injector_sequence.cpp procedures/suppression_comparison.cpp
-                 procedures/board_run.cpp procedures/gyro_info.cpp
+                 procedures/board_run.cpp procedures/gyro_info.cpp procedures/firmware_selftest.cpp
+                 ${PROJECT_SOURCE_DIR}/hw/firmware/fog_selftest.c
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
+# The self-test firmware (hw/firmware, C11) runs in the loop of procedures/firmware_selftest.cpp as it is.
+target_include_directories(foglab_procedures PRIVATE ${PROJECT_SOURCE_DIR}/hw/firmware)
+set_target_properties(foglab_procedures PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 # The layers above are the library, which needs no node_modules. FOGLAB_BUILD_REPORT=OFF stops here: no report layer,
 # no CLI.
 if(NOT FOGLAB_BUILD_REPORT)

@@ -19,6 +19,7 @@
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/adaptive_edge_search.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
+#include "foglab/procedures/firmware_selftest.hpp"
 #include "foglab/report/sweep_charts.hpp"
 
 namespace foglab::cli {
@@ -36,7 +37,7 @@ struct DeadbandCliOptions {
   std::string block;
   std::string out;
   std::string strategy = "linear";
-  std::string engine = "phase";
+  std::string engine;  // phase, sample; empty: sample for --strategy firmware, else phase
   bool points = true;
   bool allow_long = false;
 };
@@ -73,9 +74,10 @@ DeadbandOptions deadband_options(const GyroConfig& config, const DeadbandCliOpti
   opt.tilt_deg = o.tilt_deg;
   if (!o.block.empty()) opt.block_s = parse_duration_s(o.block, "--block");
   opt.trace_path = o.out;
-  opt.engine = o.engine == "sample" ? EngineKind::kSample : EngineKind::kPhase;
-  if (o.strategy == "adaptive" && opt.method != DeadbandMethod::kInjected) {
-    throw InputError("--strategy adaptive: needs --method injected");
+  const bool sample = o.engine == "sample" || (o.engine.empty() && o.strategy == "firmware");
+  opt.engine = sample ? EngineKind::kSample : EngineKind::kPhase;
+  if (o.strategy != "linear" && opt.method != DeadbandMethod::kInjected) {
+    throw InputError("--strategy " + o.strategy + ": needs --method injected");
   }
   opt = with_defaults(config, opt);
   check_deadband_options(config, opt);
@@ -87,6 +89,14 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   check_report_option(o.report);
   DeadbandOptions opt = deadband_options(config, o);
   const std::string method(enum_to_name(opt.method));
+  if (o.strategy == "firmware") {
+    const FirmwareSelftestResult f = run_firmware_selftest(config, opt);
+    const nlohmann::ordered_json j = to_json(f);
+    write_command_report(o.report, "deadband", "foglab deadband: " + config.name + ", self-test firmware in the loop",
+                         config_to_json(config), j, {});
+    print_result(o.common, j, fmt::format("foglab deadband: {}, self-test firmware in the loop", config.name), f);
+    return 0;
+  }
   if (o.strategy == "adaptive") {
     const AdaptiveSearchResult a = run_adaptive_search(config, opt);
     const nlohmann::ordered_json j = to_json(a);
@@ -137,9 +147,11 @@ Command register_deadband(CLI::App& root) {
   app->add_option("--block", o->block, "analysis block length (s unless suffixed)");
   app->add_option("--out", o->out, "write the output trace (.csv or .npy)")->check(trace_file_name());
   app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");
-  app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
-  app->add_option("--strategy", o->strategy, "linear (a sweep) | adaptive (dwell levels bracketing each edge)")
-      ->check(CLI::IsMember({"linear", "adaptive"}));
+  app->add_option("--engine", o->engine, "phase | sample (default: sample for --strategy firmware, else phase)")
+      ->check(CLI::IsMember({"phase", "sample"}));
+  app->add_option("--strategy", o->strategy,
+                  "linear (a sweep) | adaptive (dwell levels bracketing each edge) | firmware (hw/firmware in the loop)")
+      ->check(CLI::IsMember({"linear", "adaptive", "firmware"}));
   add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_deadband_cli(*o); }};
 }

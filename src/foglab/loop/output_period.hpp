@@ -1,7 +1,9 @@
 // Decimation of the loop into output samples, shared by both engines. Over an output period of M transit times the
 // gyro reports the mean feedback step as a rate, Omega_out = -(sum of s) / (M K_s) (the net ramp travel over the
 // period), stamped at the period's centre, with the mean true input, the nominal injected rate (injector steps x
-// Omega_LSB / M), the ramp at the period's end and the resets counted during it.
+// Omega_LSB / M), the ramp at the period's end and the resets counted during it. sum_units is the period's sum of
+// feedback steps as the FPGA holds it (register units, 2 pi = 2^48), the integer a gyro's processor reads (saturated
+// to int64: |s| <= 2^47, so exact for periods of up to 2^16 transit times).
 #pragma once
 
 #include <cstdint>
@@ -19,6 +21,7 @@ struct OutputSample {
   double ramp_phase_rad = 0.0;      // R at the end of the period
   std::int64_t resets = 0;          // 2 pi resets during the period
   std::int64_t net_resets = 0;      // the same with sign (+1: ramp dropped by 2 pi)
+  std::int64_t sum_units = 0;       // sum of the feedback steps s over the period (register units)
 };
 
 // What one loop step did: its feedback step s_{n+1} (register units) and the ramp's reset (+1, -1 or 0).
@@ -74,6 +77,8 @@ struct OutputPeriod final {
     out.ramp_phase_rad = ramp_phase_rad;
     out.resets = resets;
     out.net_resets = net_resets;
+    constexpr int128 kMax = INT64_MAX;
+    out.sum_units = static_cast<std::int64_t>(sum_s > kMax ? kMax : (sum_s < -kMax ? -kMax : sum_s));
     *this = OutputPeriod{};
     return out;
   }

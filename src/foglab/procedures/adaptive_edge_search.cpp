@@ -10,26 +10,10 @@
 #include "foglab/core/error.hpp"
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/sample_engine.hpp"
+#include "foglab/stimulus/held_rate.hpp"
 
 namespace foglab {
 namespace {
-
-// The injector's level, set by the search between dwells.
-class HeldRate final : public RateSource {
- public:
-  explicit HeldRate(std::shared_ptr<const double> level) : level_(std::move(level)) {}
-  void sample(double, double, std::span<double> out) const override {
-    for (double& x : out) x = *level_;
-  }
-  bool affine(double, double, double& rate0, double& slope) const override {
-    rate0 = *level_;
-    slope = 0.0;
-    return true;
-  }
-
- private:
-  std::shared_ptr<const double> level_;
-};
 
 // Either engine: the injector's level drives the adder of the phase engine or the sample engine alike.
 template <class Engine>
