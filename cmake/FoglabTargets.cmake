@@ -63,10 +63,11 @@ function(foglab_without_report var)
   set(${var} ${kept} PARENT_SCOPE)
 endfunction()
 
-# foglab_add_test(DIR DEPS ...): every *_test.cpp in tests/DIR (but those foglab_without_report leaves out) becomes one
-# executable foglab_DIR_tests, its tests discovered by ctest. No hand-maintained list of test files.
+# foglab_add_test(DIR DEPS ... [LABELS ...]): every *_test.cpp in tests/DIR (but those foglab_without_report leaves out)
+# becomes one executable foglab_DIR_tests, its tests discovered by ctest (with the ctest LABELS given). No
+# hand-maintained list of test files.
 function(foglab_add_test dir)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPS;LABELS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   foglab_without_report(sources ${sources})
   if(NOT sources)
@@ -81,5 +82,9 @@ function(foglab_add_test dir)
     target_compile_definitions(foglab_${tname}_tests PRIVATE FOGLAB_CLI="$<TARGET_FILE:foglab>")
   endif()
   foglab_target_options(foglab_${tname}_tests)
-  gtest_discover_tests(foglab_${tname}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(properties TIMEOUT 600)
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  gtest_discover_tests(foglab_${tname}_tests DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()

@@ -59,3 +59,24 @@ else()
            COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: yosys not found (scripts/install-deps installs it)")
 endif()
 set_tests_properties(hw.rtl_synth PROPERTIES LABELS hw TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
+# The firmware built as a gyro's processor builds it: C11, -ffreestanding -nostdinc with only the compiler's own
+# freestanding headers (so nothing beyond <stdint.h>/<stddef.h> resolves), -mgeneral-regs-only (any floating point
+# fails to compile), warnings as errors, and no undefined symbol in the object (no libc, no memcpy/memset calls).
+add_test(NAME hw.firmware_freestanding
+         COMMAND ${CMAKE_COMMAND} -DCC=${CMAKE_C_COMPILER} -DNM=${CMAKE_NM}
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/firmware/fog_selftest.c -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/firmware_freestanding.cmake)
+set_tests_properties(hw.firmware_freestanding PROPERTIES LABELS hw TIMEOUT 60)
+# Its tests on the host under AddressSanitizer and UndefinedBehaviorSanitizer (whatever the build's own flags).
+set(fw_sanitize -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+add_executable(foglab_firmware_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/fog_selftest_test.cpp
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/firmware/fog_selftest.c)
+target_include_directories(foglab_firmware_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/firmware)
+target_link_libraries(foglab_firmware_tests PRIVATE GTest::gtest GTest::gtest_main)
+set_target_properties(foglab_firmware_tests PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+foglab_target_options(foglab_firmware_tests)
+target_compile_options(foglab_firmware_tests PRIVATE ${fw_sanitize})
+target_link_options(foglab_firmware_tests PRIVATE -fsanitize=address,undefined)
+gtest_discover_tests(foglab_firmware_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX hw.firmware.
+                     PROPERTIES LABELS hw TIMEOUT 120 ENVIRONMENT "UBSAN_OPTIONS=halt_on_error=1")

@@ -315,6 +315,8 @@ int64_t fst_output_period(fst_state* s, int64_t output_sum, uint32_t resets) {
   if (s->state != FST_RUNNING) return 0;
   ++s->periods;
   ++s->end_periods;
+  /* The period that ends now ran at the word before START (the word returned now applies from the next one). */
+  if (s->periods == 1) return s->level;
   if (resets > 0) {
     const int side = s->side;
     if (s->run >= FST_MIN_RUN && s->count[side] < FST_MAX_READINGS && take_reading(s, side, s->count[side])) {

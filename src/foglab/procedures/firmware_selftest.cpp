@@ -6,8 +6,11 @@
 #include <memory>
 #include <type_traits>
 
+#include <fmt/format.h>
+
 #include "fog_selftest.h"
 #include "foglab/config/derived.hpp"
+#include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/phase_units.hpp"
 #include "foglab/loop/lock_theory.hpp"
@@ -150,12 +153,31 @@ FirmwareSelftestResult run_with(const GyroConfig& c, const DeadbandOptions& o) {
   return r;
 }
 
+// A noiseless sample engine locks wherever the demodulated error is below one ADC code, a dead zone of
+// LSB_ADC / (2 U0) of phase (PHYSICS.md section 6) on top of the crosstalk's band. Where that zone is a tenth of the
+// band or more, the search would read the ADC, not the crosstalk (the paper's gyro: 3.5 deg/h against 0.058).
+void check_adc_zone(const GyroConfig& c, const DeadbandOptions& o) {
+  if (o.engine != EngineKind::kSample || c.noise.arw_deg_per_sqrt_h > 0.0 || c.sample.detector_power_w > 0.0) return;
+  const auto band = lock_interval_rate_rad_per_s(c);
+  if (!band) return;
+  const double zone = c.sample.adc_full_scale_v / std::ldexp(1.0, c.sample.adc_bits) /
+                      (2.0 * c.sample.bias_level_v) / derive(c).sagnac_scale_s;
+  const double half = 0.5 * (band->upper_rad - band->lower_rad);
+  if (zone >= 0.1 * half) {
+    throw InputError(fmt::format("--strategy firmware: the noiseless {}-bit ADC's dead zone ({:.3g} deg/h) is not "
+                                 "small against the band's half width ({:.3g} deg/h); add [noise], raise "
+                                 "sample.adc_bits or use --engine phase",
+                                 c.sample.adc_bits, rad_per_s_to_deg_per_h(zone), rad_per_s_to_deg_per_h(half)));
+  }
+}
+
 }  // namespace
 
 FirmwareSelftestResult run_firmware_selftest(const GyroConfig& config, const DeadbandOptions& options) {
   const DeadbandOptions o = with_defaults(config, options);
   check_deadband_options(config, o);
   if (o.method != DeadbandMethod::kInjected) throw InputError("--strategy firmware: needs --method injected");
+  check_adc_zone(config, o);
   FirmwareSelftestResult r =
       o.engine == EngineKind::kSample ? run_with<SampleEngine>(config, o) : run_with<PhaseEngine>(config, o);
   r.engine = o.engine;
