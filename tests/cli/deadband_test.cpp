@@ -99,6 +99,31 @@ TEST_F(DeadbandCli, BadArgumentsExitTwo) {
   EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --table-rate 0", &out), 2);
   EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --tilt 95", &out), 2);
   EXPECT_EQ(run("deadband " + gyro_ + " --out " + (dir_ / "x.txt").string(), &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --method turntable --strategy firmware", &out), 2);
+  EXPECT_EQ(run("deadband " + gyro_ + " --strategy bios", &out), 2);
+  // The paper's gyro without noise on the sample engine: its 14-bit ADC's 3.5 deg/h dead zone hides the band.
+  EXPECT_EQ(run("deadband " + std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml --strategy firmware", &out), 2);
+}
+
+TEST_F(DeadbandCli, FirmwareStrategyReportsBesideTheClosedForm) {
+  // The self-test firmware in the loop of the sample engine (its default for this strategy): the k = 1e-4 gyro's
+  // band +-36.3 deg/h, read within 2 % of the half width plus the 14-bit ADC's dead zone (3.5 deg/h).
+  std::string out;
+  ASSERT_EQ(run("deadband " + gyro_ + " --strategy firmware --json", &out), 0);
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["strategy"], "firmware");
+  EXPECT_EQ(j["engine"], "sample");
+  EXPECT_EQ(j["state"], "done");
+  const double truth = j["theory_upper_deg_per_h"].get<double>();
+  EXPECT_NEAR(truth, 36.306, 0.01);
+  EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), truth, 0.02 * truth + 3.53);
+  EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), -truth, 0.02 * truth + 3.53);
+  for (const char* f : {"lower_uncertainty_deg_per_h", "time_constant_s", "quality_text", "gyro_time_s",
+                        "lower_error_percent_of_half_width", "firmware_state_bytes"}) {
+    EXPECT_TRUE(j.contains(f)) << f;
+  }
+  ASSERT_EQ(run("deadband " + gyro_ + " --strategy firmware --engine phase", &out), 0);
+  EXPECT_NE(out.find("closed form upper edge"), std::string::npos);
 }
 
 }  // namespace
