@@ -33,16 +33,6 @@ struct BoardCliOptions {
   SweepCliOptions sweep;
 };
 
-std::vector<std::pair<int, int>> pairs_to_run(const BoardCliOptions& o) {
-  if (o.target || o.injector) {
-    if (!o.target || !o.injector) throw InputError("--target and --injector go together");
-    if (o.all_pairs) throw InputError("--all-pairs: not with --target/--injector");
-    return {{*o.target, *o.injector}};
-  }
-  if (o.all_pairs) return {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}};
-  return {{0, 1}, {1, 2}, {2, 0}};
-}
-
 // The sweep of a pair's target axis, from --from/--to/--sweep-rate in that axis's units (lsb differs by axis).
 DeadbandOptions sweep_options(const BoardConfig& board, int target, const BoardCliOptions& o) {
   const GyroConfig& axis = board.axes[static_cast<std::size_t>(target)];
@@ -66,7 +56,7 @@ int run_board_cli(const BoardCliOptions& o) {
   }
   // Every sweep's options before the first run: a bad --from fails at once, not after the open-loop part.
   if (paper) {
-    for (const auto& [target, injector] : pairs_to_run(o)) opt.pairs.push_back({target, injector, {}});
+    opt.pairs = board_pairs_from(o.target, o.injector, o.all_pairs);
     opt.pairs = board_pairs(opt);
     for (InterAxisRequest& p : opt.pairs) p.sweep = sweep_options(board, p.target, o);
   }

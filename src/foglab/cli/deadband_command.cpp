@@ -15,6 +15,7 @@
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/adaptive_edge_search.hpp"
 #include "foglab/procedures/deadband_arguments.hpp"
+#include "foglab/procedures/firmware_selftest.hpp"
 #include "foglab/report/sweep_charts.hpp"
 
 namespace foglab::cli {
@@ -33,13 +34,20 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   check_report_option(o.report);
   DeadbandOptions opt = deadband_options_from(o.arguments, config);
   const std::string method(enum_to_name(opt.method));
+  // The strategies other than the linear sweep: their result, its report (with its charts) and its print.
+  const auto finish = [&](const auto& result, const std::string& what, std::vector<Chart> charts) {
+    const nlohmann::ordered_json j = to_json(result);
+    const std::string title = "foglab deadband: " + config.name + ", " + what;
+    write_command_report(o.report.path, "deadband", title, config_to_json(config), j, std::move(charts));
+    print_result(o.common, j, title, result);
+    return 0;
+  };
+  if (o.arguments.strategy == "firmware") {
+    return finish(run_firmware_selftest(config, opt), "self-test firmware in the loop", {});
+  }
   if (o.arguments.strategy == "adaptive") {
     const AdaptiveSearchResult a = run_adaptive_search(config, opt);
-    const nlohmann::ordered_json j = to_json(a);
-    write_command_report(o.report.path, "deadband", "foglab deadband: " + config.name + ", injected method, adaptive edge search",
-                         config_to_json(config), j, {adaptive_dwell_chart(a)});
-    print_result(o.common, j, fmt::format("foglab deadband: {}, adaptive edge search", config.name), a);
-    return 0;
+    return finish(a, "injected method, adaptive edge search", {adaptive_dwell_chart(a)});
   }
   check_run_time("deadband", opt.method == DeadbandMethod::kInjected ? "--sweep-rate" : "--table-rate",
                  sweep_duration_s(opt) / derive(config).tau_s, opt.engine, config, o.allow_long, o.common.quiet);
@@ -78,9 +86,11 @@ Command register_deadband(CLI::App& root) {
   app->add_option("--block", o->arguments.block, "analysis block length (s unless suffixed)");
   app->add_option("--out", o->arguments.out, "write the output trace (.csv or .npy)")->check(trace_file_name());
   app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");
-  app->add_option("--engine", o->arguments.engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
-  app->add_option("--strategy", o->arguments.strategy, "linear (a sweep) | adaptive (dwell levels bracketing each edge)")
-      ->check(CLI::IsMember({"linear", "adaptive"}));
+  app->add_option("--engine", o->arguments.engine, "phase | sample (default: sample for --strategy firmware, else phase)")
+      ->check(CLI::IsMember({"phase", "sample"}));
+  app->add_option("--strategy", o->arguments.strategy,
+                  "linear (a sweep) | adaptive (dwell levels bracketing each edge) | firmware (hw/firmware in the loop)")
+      ->check(CLI::IsMember({"linear", "adaptive", "firmware"}));
   add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_deadband_cli(*o); }};
 }

@@ -19,6 +19,16 @@ std::vector<InterAxisRequest> board_pairs(const BoardRunOptions& o) {
   return pairs;
 }
 
+std::vector<InterAxisRequest> board_pairs_from(std::optional<int> target, std::optional<int> injector, bool all_pairs) {
+  if (target || injector) {
+    if (!target || !injector) throw InputError("--target and --injector go together");
+    if (all_pairs) throw InputError("--all-pairs: not with --target/--injector");
+    return {{*target, *injector, {}}};
+  }
+  if (all_pairs) return {{0, 1, {}}, {0, 2, {}}, {1, 0, {}}, {1, 2, {}}, {2, 0, {}}, {2, 1, {}}};
+  return {{0, 1, {}}, {1, 2, {}}, {2, 0, {}}};
+}
+
 BoardRunResult run_board(const BoardConfig& board, const BoardRunOptions& o) {
   const std::vector<InterAxisRequest> pairs = board_pairs(o);
   BoardRunResult r;

@@ -107,6 +107,10 @@ struct BoardRunResult {
 // The pairs the options name (the default three when none), each checked: InputError naming --target/--injector.
 std::vector<InterAxisRequest> board_pairs(const BoardRunOptions& options);
 
+// The pairs --target I --injector J (together), or --all-pairs (the six), else the default three (0 by 1, 1 by 2,
+// 2 by 0); InputError for one of target/injector alone or with all_pairs.
+std::vector<InterAxisRequest> board_pairs_from(std::optional<int> target, std::optional<int> injector, bool all_pairs);
+
 BoardRunResult run_board(const BoardConfig& board, const BoardRunOptions& options);
 
 namespace board_run_detail {

@@ -21,12 +21,13 @@ DeadbandOptions deadband_options_from(const DeadbandArguments& o, const GyroConf
   opt.tilt_deg = o.tilt_deg;
   if (!o.block.empty()) opt.block_s = parse_duration_s(o.block, "--block");
   opt.trace_path = o.out;
-  opt.engine = parse_enum<EngineKind>(o.engine, "--engine");
-  if (o.strategy != "linear" && o.strategy != "adaptive") {
-    throw InputError("--strategy: '" + o.strategy + "' is not one of linear, adaptive");
+  if (o.strategy != "linear" && o.strategy != "adaptive" && o.strategy != "firmware") {
+    throw InputError("--strategy: '" + o.strategy + "' is not one of linear, adaptive, firmware");
   }
-  if (o.strategy == "adaptive" && opt.method != DeadbandMethod::kInjected) {
-    throw InputError("--strategy adaptive: needs --method injected");
+  opt.engine = o.engine.empty() ? (o.strategy == "firmware" ? EngineKind::kSample : EngineKind::kPhase)
+                                : parse_enum<EngineKind>(o.engine, "--engine");
+  if (o.strategy != "linear" && opt.method != DeadbandMethod::kInjected) {
+    throw InputError("--strategy " + o.strategy + ": needs --method injected");
   }
   opt = with_defaults(config, opt);
   check_deadband_options(config, opt);

@@ -20,8 +20,8 @@ struct DeadbandArguments {
   double tilt_deg = 0.0;
   std::string block;                // analysis block length, s unless suffixed ("" = automatic)
   std::string out;                  // the output trace (.csv or .npy)
-  std::string strategy = "linear";  // linear | adaptive
-  std::string engine = "phase";     // phase | sample
+  std::string strategy = "linear";  // linear | adaptive | firmware
+  std::string engine;               // phase | sample; "": sample for the firmware strategy, else phase
 };
 
 // InputError naming the option (--true-rate, --from, --strategy, ...) for a value the run cannot take.
