@@ -40,7 +40,7 @@ DeadbandOptions injected_over(const GyroConfig& c, double sweep_time_s) {
 void expect_band(const GyroConfig& c, const DeadbandResult& r, const DeadbandOptions& o) {
   const auto band = lock_interval_rate_rad_per_s(c);
   ASSERT_TRUE(band.has_value());
-  ASSERT_TRUE(r.fit_ok);
+  ASSERT_TRUE(r.fit_ok) << r.fit_failure;
   EXPECT_EQ(r.source, BandSource::kFit);
   const double half = 0.5 * (band->upper_rad - band->lower_rad);
   const double k_rel = c.crosstalk.model == CrosstalkModel::kLinear ? c.crosstalk.k : c.crosstalk.amplitude_rad;
@@ -226,7 +226,7 @@ TEST(InjectedSelfTest, OnTheSampleEngine) {
   o.engine = EngineKind::kSample;
   const DeadbandResult r = run_deadband(c, o);
   const auto band = lock_interval_rate_rad_per_s(c);
-  ASSERT_TRUE(r.fit_ok);
+  ASSERT_TRUE(r.fit_ok) << r.fit_failure;
   const double adc_zone = c.sample.adc_full_scale_v / std::ldexp(1.0, c.sample.adc_bits) /
                           (2.0 * c.sample.bias_level_v) / derive(c).sagnac_scale_s;
   const double half = band->upper_rad;
@@ -249,8 +249,8 @@ TEST(InjectedSelfTest, AnInjectorThatDoesNotTrackVpiMisreadsByTheDacError) {
   const DeadbandResult tracked = run_deadband(c, o);
   c.injector.track_vpi = false;
   const DeadbandResult untracked = run_deadband(c, o);
-  ASSERT_TRUE(tracked.fit_ok);
-  ASSERT_TRUE(untracked.fit_ok);
+  ASSERT_TRUE(tracked.fit_ok) << tracked.fit_failure;
+  ASSERT_TRUE(untracked.fit_ok) << untracked.fit_failure;
   const double hw_tracked = 0.5 * (tracked.upper_rad_per_s - tracked.lower_rad_per_s);
   const double hw_untracked = 0.5 * (untracked.upper_rad_per_s - untracked.lower_rad_per_s);
   EXPECT_NEAR(hw_untracked / hw_tracked, 1.0 / 1.03, 0.01);
@@ -278,7 +278,7 @@ TEST(TurntableTest, ThePapersExperiment) {
   ASSERT_TRUE(r.raw.found);
   EXPECT_NEAR(r.raw.end_s - r.raw.start_s, expected, 0.03 * expected);
   EXPECT_NEAR(rad_per_s_to_deg_per_h(r.eq10_half_width_rad_per_s), 0.06, 0.003);
-  ASSERT_TRUE(r.fit_ok);
+  ASSERT_TRUE(r.fit_ok) << r.fit_failure;
   EXPECT_NEAR(r.upper_rad_per_s, h, 0.01 * h);
   EXPECT_NEAR(r.lower_rad_per_s, -h, 0.01 * h);
   EXPECT_NEAR(r.k_estimate, 1.6e-7, 0.016e-7);
@@ -289,7 +289,7 @@ TEST(InjectedSelfTest, ThePapersGyroSelfTestFindsTheTurntableBand) {
   const DeadbandResult r = run_deadband(c, DeadbandOptions{});
   const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
   EXPECT_NEAR(rad_per_s_to_deg_per_h(h), 0.0581, 0.0001);
-  ASSERT_TRUE(r.fit_ok);
+  ASSERT_TRUE(r.fit_ok) << r.fit_failure;
   EXPECT_NEAR(r.upper_rad_per_s, h, 0.01 * h);
   EXPECT_NEAR(r.lower_rad_per_s, -h, 0.01 * h);
   EXPECT_NEAR(r.gyro_time_s, 2400.0, 1.0);

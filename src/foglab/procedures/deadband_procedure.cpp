@@ -274,7 +274,20 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
       r.fit.bias_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, timing);
     }
     // An uncertainty that is not a number is no estimate: the model-free reading stands instead.
-    r.fit_ok = std::isfinite(r.fit_half_width_sd_rad_per_s) && std::isfinite(r.fit.bias_sd_rad_per_s);
+    if (!std::isfinite(r.fit_half_width_sd_rad_per_s) || !std::isfinite(r.fit.bias_sd_rad_per_s)) {
+      r.fit_failure = "its uncertainty is not finite (a degenerate covariance)";
+    }
+  }
+  if (!r.fit_failure.empty()) r.fit_ok = false;
+  // What is written stays finite whatever the fit did (the JSON refuses NaN): a failed fit's numbers are its own.
+  for (double* x : {&r.fit.scale_sd, &r.fit.bias_sd_rad_per_s, &r.fit_half_width_sd_rad_per_s, &r.fit.params.scale,
+                    &r.fit.params.bias_rad_per_s, &r.fit_lower_rad_per_s, &r.fit_upper_rad_per_s,
+                    &r.fit.residual_rms_rad_per_s, &r.exit_time_sd_s, &r.fit.window.initial_ramp_rad}) {
+    if (!std::isfinite(*x)) {
+      *x = 0.0;
+      if (r.fit_failure.empty()) r.fit_failure = "a fitted value is not finite";
+      r.fit_ok = false;
+    }
   }
   if (r.fit_ok) {
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
@@ -409,9 +422,9 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
   r.options.progress = nullptr;
   if (r.source != BandSource::kFit) {
     // The best estimate is then only the model-free reading, which noise and the sweep's lag shift: say so.
-    r.warnings.push_back(fmt::format("the swept-model fit failed; the band reported is the {} reading (a slower "
+    r.warnings.push_back(fmt::format("the swept-model fit failed{}; the band reported is the {} reading (a slower "
                                      "sweep or a wider --from/--to may let the fit converge)",
-                                     enum_to_name(r.source)));
+                                     r.fit_failure.empty() ? "" : ": " + r.fit_failure, enum_to_name(r.source)));
   }
   const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
   if (r.raw.found && r.lag_rad_per_s > 0.1 * raw_half) {

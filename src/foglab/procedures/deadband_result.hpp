@@ -44,6 +44,7 @@ struct DeadbandResult {
   double k_plateau = 0.0;
   SweptFit fit;
   bool fit_ok = false;
+  std::string fit_failure;  // why the fit is no measurement ("" when it is, or when it never ran)
   double fit_lower_rad_per_s = 0.0;
   double fit_upper_rad_per_s = 0.0;
   double fit_half_width_sd_rad_per_s = 0.0;
@@ -88,6 +89,7 @@ struct FitView {
     const SweptFit& f = r.fit;
     const SweepRecord& rec = r.record;
     v("ok", r.fit_ok, {.doc = "swept-model fit ok"});
+    if (!r.fit_failure.empty()) v("failure", r.fit_failure, {.doc = "fit failed", .summary = true});
     v("scale", f.params.scale, {.doc = "fitted crosstalk scale"});
     v("scale_sd", f.scale_sd, {});
     v("bias_deg_per_h", f.params.bias_rad_per_s, rate("fitted bias"));
