@@ -1,8 +1,8 @@
 # One library per layer (STYLE.md point 7); the CLI on top.
 foglab_add_layer(core SOURCES core/error.cpp core/safe_text.cpp core/input_file.cpp core/quantity.cpp
                  DEPS Boost::headers)
-foglab_add_layer(config SOURCES config/load_config.cpp config/crosstalk_table_csv.cpp config/derived.cpp config/board_config.cpp
-                 DEPS foglab::core tomlplusplus::tomlplusplus)
+foglab_add_layer(config SOURCES config/load_config.cpp config/config_toml.cpp config/crosstalk_table_csv.cpp config/derived.cpp config/board_config.cpp
+                 DEPS foglab::core tomlplusplus::tomlplusplus fmt::fmt)
 foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp plant/detector_noise.cpp
                  DEPS foglab::config)
 foglab_add_layer(stimulus SOURCES stimulus/rate_profile.cpp DEPS foglab::core)
