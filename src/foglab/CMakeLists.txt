@@ -24,6 +24,7 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/board_run.cpp procedures/gyro_info.cpp procedures/rate_log.cpp procedures/allan_log.cpp
                  procedures/run_time_estimate.cpp procedures/rate_arguments.cpp procedures/deadband_arguments.cpp
                  procedures/deadband_plan.cpp procedures/firmware_selftest.cpp ${PROJECT_SOURCE_DIR}/hw/firmware/fog_selftest.c
+                 procedures/command_arguments.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # The self-test firmware (hw/firmware, C11) runs in the loop of procedures/firmware_selftest.cpp as it is.
 target_include_directories(foglab_procedures PRIVATE ${PROJECT_SOURCE_DIR}/hw/firmware)
@@ -52,7 +53,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
                    DEPENDS ${report_inputs} ${PROJECT_SOURCE_DIR}/cmake/FoglabEmbed.cmake
                    COMMENT "Embedding the report assets (uPlot, report_page.js/.css)" VERBATIM)
 foglab_add_layer(report SOURCES report/envelope_decimator.cpp report/report_page.cpp report/sweep_charts.cpp
-                 report/simulate_charts.cpp report/analysis_charts.cpp report/result_tables.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+                 report/simulate_charts.cpp report/analysis_charts.cpp report/command_reports.cpp report/result_tables.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
                  DEPS foglab::procedures foglab::analysis foglab::io nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(foglab_report PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
 foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp

@@ -11,7 +11,8 @@
 #include "foglab/cli/report_options.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/allan_log.hpp"
-#include "foglab/report/analysis_charts.hpp"
+#include "foglab/procedures/command_arguments.hpp"
+#include "foglab/report/command_reports.hpp"
 #include "foglab/report/result_tables.hpp"
 
 namespace foglab::cli {
@@ -21,30 +22,19 @@ struct AllanCliOptions {
   CommonOptions common;
   ReportOptions report;
   LogOptions log;
-  std::string taus = "octave";
-  bool modified = false;
-  double confidence = 0.683;
+  AllanArguments run;  // --taus, --modified, --confidence (procedures/command_arguments.hpp)
 };
 
 int run_allan(const AllanCliOptions& o) {
   check_report_option(o.report);
-  AllanOptions opt;
-  opt.modified = o.modified;
-  opt.confidence = o.confidence;
-  parse_allan_taus(o.taus, opt);
+  const AllanOptions opt = allan_options_from(o.run);
   const std::unique_ptr<Progress> progress = make_command_progress("allan", 0.0, "samples", o.common, o.report);
   const AllanLogResult r = analyze_allan_log(o.log, opt, [&progress](double done, double total) {
     if (progress) progress->update(done, total);
   });
   if (progress) progress->finish();
-  std::vector<Chart> charts;
-  if (!o.report.path.empty()) {
-    for (const AllanAxisResult& a : r.axes) {
-      charts.push_back(allan_chart(a.column, a.adev, a.fit ? &*a.fit : nullptr, o.confidence));
-    }
-  }
   const nlohmann::ordered_json j = to_json(r);
-  write_command_report(o.report.path, "allan", "foglab allan: " + o.log.path, nullptr, j, std::move(charts));
+  write_allan_report(o.report.path, r, o.run.confidence, j);
   if (!o.common.json) {
     for (const auto& w : r.warnings) std::cerr << "foglab allan: warning: " << w << '\n';
   }
@@ -63,14 +53,13 @@ Command register_allan(CLI::App& root) {
   auto o = std::make_shared<AllanCliOptions>();
   CLI::App* app = root.add_subcommand("allan", "overlapping Allan deviation and IEEE 952 noise terms of a rate log");
   add_log_options(*app, o->log, /*with_applied=*/false, kDefaultAllanMaxRows);
-  app->add_option("--taus", o->taus, "octave | decade (1-2-5) | all | a list of taus: 0.1,1,10 (s unless suffixed)")
+  app->add_option("--taus", o->run.taus, "octave | decade (1-2-5) | all | a list of taus: 0.1,1,10 (s unless suffixed)")
       ->type_name("GRID");
-  app->add_flag("--modified", o->modified, "also the modified Allan deviation (mdev_* fields)");
-  // Up to 1 - 1e-6 (4.9 sigma): beyond, (1 + P) / 2 rounds toward 1 in double and the chi-square quantile of the
-  // interval's lower end overflows (0.9999999999999999 did).
-  app->add_option("--confidence", o->confidence, "two-sided confidence of the intervals (default 0.683)")
+  app->add_flag("--modified", o->run.modified, "also the modified Allan deviation (mdev_* fields)");
+  // Up to 1 - 1e-6: kAllanConfidenceRange.
+  app->add_option("--confidence", o->run.confidence, "two-sided confidence of the intervals (default 0.683)")
       ->type_name("P")
-      ->check(number_in({.min = 0.0, .max = 0.999999, .min_open = true}));
+      ->check(number_in(kAllanConfidenceRange));
   add_output_options(*app, o->common);
   add_report_options(*app, o->report);
   return {app, [o] { return run_allan(*o); }};

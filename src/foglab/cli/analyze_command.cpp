@@ -15,8 +15,9 @@
 #include "foglab/cli/report_options.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/io/result_json.hpp"
+#include "foglab/procedures/command_arguments.hpp"
 #include "foglab/procedures/log_analysis.hpp"
-#include "foglab/report/sweep_charts.hpp"
+#include "foglab/report/command_reports.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -25,33 +26,17 @@ struct AnalyzeCliOptions {
   CommonOptions common;
   ReportOptions report;
   LogOptions log;
-  std::string ramp_reset;
-  std::int64_t block = 0;  // 0: 1/400 of the log
-  double z = 4.0;
+  AnalyzeArguments run;  // --ramp-reset, --block, --z (procedures/command_arguments.hpp)
 };
-
-AnalyzeOptions analysis_options(const AnalyzeCliOptions& o) {
-  AnalyzeOptions a;
-  for (const auto& [name, value] : kLockArchitectureNames) {
-    if (name == o.ramp_reset) a.ramp_reset = value;
-  }
-  a.block_samples = static_cast<std::size_t>(o.block);
-  a.z = o.z;
-  return a;
-}
 
 int run_analyze(const AnalyzeCliOptions& o) {
   check_report_option(o.report);
   std::optional<GyroConfig> gyro;
   if (!o.log.gyro.empty()) gyro = load_gyro_config(o.log.gyro);
   const SweepLog log = read_sweep_log(o.log);
-  const AnalyzeResult result = analyze_log(log, analysis_options(o), gyro ? &*gyro : nullptr);
+  const AnalyzeResult result = analyze_log(log, analyze_options_from(o.run), gyro ? &*gyro : nullptr);
   const nlohmann::ordered_json j = to_json(result);
-  if (!o.report.path.empty()) {
-    write_command_report(o.report.path, "analyze", "foglab analyze: " + o.log.path,
-                         gyro ? config_to_json(*gyro) : nlohmann::ordered_json(), j,
-                         log_analysis_charts(log, result, gyro ? &*gyro : nullptr));
-  }
+  write_analyze_report(o.report.path, log, result, gyro ? &*gyro : nullptr, j);
   if (o.common.json) {
     print_json(j);
     return 0;
@@ -70,17 +55,17 @@ Command register_analyze(CLI::App& root) {
   add_log_options(*app, o->log, /*with_applied=*/true, kDefaultAnalyzeMaxRows);
   app->add_option("--profile", o->log.profile, "applied-rate profile: time_s, applied_deg_per_h (or columns 0, 1)")
       ->type_name("FILE");
-  app->add_option("--ramp-reset", o->ramp_reset, "reset architecture of the gyro (default: --gyro's, else bipolar)")
+  app->add_option("--ramp-reset", o->run.ramp_reset, "reset architecture of the gyro (default: --gyro's, else bipolar)")
       ->check(CLI::IsMember({"wrap", "centered", "bipolar"}));
   // A block of up to 1e12 samples: far beyond any log that fits in memory (three doubles per sample are kept).
-  app->add_option("--block", o->block, "samples per block average (default: 1/400 of the log)")
+  app->add_option("--block", o->run.block, "samples per block average (default: 1/400 of the log)")
       ->type_name("N")
-      ->check(whole_number_in(1, 1'000'000'000'000));
+      ->check(whole_number_in(1, kMaxAnalyzeBlock));
   // Blocks within z standard errors count as flat. Beyond 10 se a Gaussian block is never rejected (p < 1e-23)
   // while the sweep's slope merges into the plateau: a larger z only hides the band (and 1e308 overflowed).
-  app->add_option("--z", o->z, "flatness criterion in standard errors, (0, 10] (default 4)")
+  app->add_option("--z", o->run.z, "flatness criterion in standard errors, (0, 10] (default 4)")
       ->type_name("Z")
-      ->check(number_in({.min = 0.0, .max = 10.0, .min_open = true}));
+      ->check(number_in(kAnalyzeZRange));
   add_output_options(*app, o->common);
   add_report_options(*app, o->report);
   return {app, [o] { return run_analyze(*o); }};

@@ -15,6 +15,7 @@
 #include "foglab/core/error.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/board_run.hpp"
+#include "foglab/procedures/command_arguments.hpp"
 #include "foglab/report/result_tables.hpp"
 
 namespace foglab::cli {
@@ -24,43 +25,14 @@ struct BoardCliOptions {
   std::string board_path;
   CommonOptions common;
   std::optional<std::int64_t> seed;
-  std::string procedure = "both";
-  std::optional<int> target;
-  std::optional<int> injector;
-  bool all_pairs = false;
-  int levels = 9;
-  double level_time_s = 0.0;
-  SweepCliOptions sweep;
+  BoardArguments run;  // --procedure, --target, --injector, --all-pairs, --levels, --level-time, the sweep
+                      // (procedures/command_arguments.hpp)
 };
-
-// The sweep of a pair's target axis, from --from/--to/--sweep-rate in that axis's units (lsb differs by axis).
-DeadbandOptions sweep_options(const BoardConfig& board, int target, const BoardCliOptions& o) {
-  const GyroConfig& axis = board.axes[static_cast<std::size_t>(target)];
-  const DerivedQuantities d = derive(axis);
-  DeadbandOptions dopt;
-  parse_sweep_arguments(o.sweep, d, d.earth_rate_input_rad_per_s, axis, dopt);
-  return dopt;
-}
 
 int run_board_cli(const BoardCliOptions& o) {
   BoardConfig board = load_board_config(o.board_path);
-  if (o.seed) {
-    for (std::size_t i = 0; i < board.axes.size(); ++i) board.axes[i].noise.seed = *o.seed + static_cast<std::int64_t>(i);
-  }
-  BoardRunOptions opt;
-  opt.procedure = *enum_from_name<BoardProcedure>(o.procedure);  // CLI11's IsMember took one of its names
-  const bool paper = opt.procedure != BoardProcedure::kOpenLoop;
-  if (!paper && (o.target || o.injector || o.all_pairs || !o.sweep.from.empty() || !o.sweep.to.empty() ||
-                 !o.sweep.sweep_rate.empty())) {
-    throw InputError("--target, --injector, --all-pairs, --from, --to, --sweep-rate: only with the paper's procedure");
-  }
-  // Every sweep's options before the first run: a bad --from fails at once, not after the open-loop part.
-  if (paper) {
-    opt.pairs = board_pairs_from(o.target, o.injector, o.all_pairs);
-    opt.pairs = board_pairs(opt);
-    for (InterAxisRequest& p : opt.pairs) p.sweep = sweep_options(board, p.target, o);
-  }
-  opt.open_loop = {.levels = o.levels, .level_time_s = o.level_time_s};
+  if (o.seed) apply_board_seed(board, *o.seed);
+  const BoardRunOptions opt = board_options_from(o.run, board);
   const BoardRunResult r = run_board(board, opt);
   if (o.common.json) {
     print_json(to_json(r));
@@ -76,24 +48,24 @@ Command register_board(CLI::App& root) {
   auto o = std::make_shared<BoardCliOptions>();
   CLI::App* app = root.add_subcommand("board", "three-axis board: inter-axis crosstalk matrix and dead bands");
   app->add_option("board", o->board_path, "board configuration (TOML)")->required()->type_name("BOARD.toml");
-  add_seed_option(*app, o->seed, std::int64_t{1} << 62, "override every axis's [noise] seed (axis i gets seed + i)");
+  add_seed_option(*app, o->seed, kMaxBoardSeed, "override every axis's [noise] seed (axis i gets seed + i)");
   add_output_options(*app, o->common);
-  app->add_option("--procedure", o->procedure, "both | paper | open-loop")
+  app->add_option("--procedure", o->run.procedure, "both | paper | open-loop")
       ->check(CLI::IsMember({"both", "paper", "open-loop"}));
-  app->add_option("--target", o->target, "paper's procedure: the axis under test (0, 1, 2)")
+  app->add_option("--target", o->run.target, "paper's procedure: the axis under test (0, 1, 2)")
       ->type_name("I")
       ->check(whole_number_in(0, kBoardAxes - 1));
-  app->add_option("--injector", o->injector, "paper's procedure: the axis whose DAC injects")
+  app->add_option("--injector", o->run.injector, "paper's procedure: the axis whose DAC injects")
       ->type_name("J")
       ->check(whole_number_in(0, kBoardAxes - 1));
-  app->add_flag("--all-pairs", o->all_pairs, "paper's procedure on all six (target, injector) pairs");
+  app->add_flag("--all-pairs", o->run.all_pairs, "paper's procedure on all six (target, injector) pairs");
   // Decimal syntax here; the range [3, 10000] is characterize_board()'s own.
-  app->add_option("--levels", o->levels, "open loop: DAC levels per axis")
+  app->add_option("--levels", o->run.levels, "open loop: DAC levels per axis")
       ->type_name("L")
       ->check(whole_number<int>());
-  app->add_option("--level-time", o->level_time_s, "open loop: gyro time per level, s (0: from the noise)")
+  app->add_option("--level-time", o->run.level_time_s, "open loop: gyro time per level, s (0: from the noise)")
       ->type_name("T");
-  add_sweep_options(*app, o->sweep, "each sweep");
+  add_sweep_options(*app, o->run.sweep, "each sweep");
   return {app, [o] { return run_board_cli(*o); }};
 }
 

@@ -12,7 +12,8 @@
 #include "foglab/cli/report_options.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/loop/characterize.hpp"
-#include "foglab/report/analysis_charts.hpp"
+#include "foglab/procedures/command_arguments.hpp"
+#include "foglab/report/command_reports.hpp"
 #include "foglab/report/result_tables.hpp"
 
 namespace foglab::cli {
@@ -21,28 +22,25 @@ namespace {
 struct CharacterizeCliOptions {
   CommonOptions common;
   ReportOptions report;
-  int points = 64;
-  std::int64_t taus = 200;
-  std::string engine = "sample";
+  CharacterizeArguments run;  // --points, --taus, --engine (procedures/command_arguments.hpp)
   bool allow_long = false;
 };
 
 int run_characterize(const CharacterizeCliOptions& o) {
   const GyroConfig config = load_gyro(o.common);
   check_report_option(o.report);
-  const EngineKind kind = o.engine == "phase" ? EngineKind::kPhase : EngineKind::kSample;
+  const CharacterizeRun run = characterize_run_from(o.run);
+  const EngineKind kind = run.engine;
   // The sample engine runs P x N transit times (1e6 x 1e8 at most); the phase engine reads its table per code.
   if (kind == EngineKind::kSample) {
-    check_run_time("characterize", "--taus", static_cast<double>(o.points) * static_cast<double>(o.taus), kind,
+    check_run_time("characterize", "--taus", static_cast<double>(o.run.points) * static_cast<double>(o.run.taus), kind,
                    config, o.allow_long, o.common.quiet);
   }
-  const Characterization c = characterize(config, kind, {.points = o.points, .taus_per_point = o.taus});
+  const Characterization c = characterize(config, kind, run.options);
   const nlohmann::ordered_json j = to_json(c);
-  write_command_report(o.report.path, "characterize",
-                       fmt::format("foglab characterize: {}, open-loop e(R) on the {} engine", config.name, o.engine),
-                       config_to_json(config), j, {error_curve_chart(c.ramp_phase_rad, c.error_rad, o.engine)});
+  write_characterize_report(o.report.path, config, c, j);
   print_result(o.common, j,
-               fmt::format("foglab characterize: {} on the {} engine\n{}", config.name, o.engine,
+               fmt::format("foglab characterize: {} on the {} engine\n{}", config.name, o.run.engine,
                            characterization_table(c)),
                c);
   return 0;
@@ -56,13 +54,13 @@ Command register_characterize(CLI::App& root) {
   add_gyro_options(*app, o->common);
   add_report_options(*app, o->report);
   // Decimal syntax here (no octal 010, no clamp); the ranges are characterize()'s own ([2, 1e6], [1, 1e8]).
-  app->add_option("--points", o->points, "ramp levels over the architecture's range")
+  app->add_option("--points", o->run.points, "ramp levels over the architecture's range")
       ->type_name("P")
       ->check(whole_number<int>());
-  app->add_option("--taus", o->taus, "sample engine: transit times averaged per level")
+  app->add_option("--taus", o->run.taus, "sample engine: transit times averaged per level")
       ->type_name("N")
       ->check(whole_number<std::int64_t>());
-  app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
+  app->add_option("--engine", o->run.engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
   add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_characterize(*o); }};
 }

@@ -16,6 +16,7 @@
 #include "foglab/procedures/adaptive_edge_search.hpp"
 #include "foglab/procedures/deadband_arguments.hpp"
 #include "foglab/procedures/firmware_selftest.hpp"
+#include "foglab/report/command_reports.hpp"
 #include "foglab/report/sweep_charts.hpp"
 
 namespace foglab::cli {
@@ -58,8 +59,7 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   for (const std::string& w : r.warnings) std::cerr << "foglab deadband: warning: " << w << '\n';
   nlohmann::ordered_json j = to_json(r);
   if (!o.points) j.erase("points");
-  write_command_report(o.report.path, "deadband", fmt::format("foglab deadband: {}, {} method", config.name, method),
-                       config_to_json(config), j, sweep_charts(config, r));
+  write_deadband_report(o.report.path, config, r, j);
   print_result(o.common, j, fmt::format("foglab deadband: {} by the {} method", config.name, method), r);
   if (!o.common.json && !o.arguments.out.empty()) std::cout << "  trace written to " << o.arguments.out << "\n";
   return 0;
@@ -78,11 +78,11 @@ Command register_deadband(CLI::App& root) {
   // A rate table turns at most ~100 deg/s while still resolving the earth rate's sine; the span is at most a turn;
   // a tilt beyond +-90 deg turns the axis over. --span 0: from the expected band (with_defaults).
   app->add_option("--table-rate", o->arguments.table_rate_deg_per_s, "turntable rate, deg/s")
-      ->check(number_in({.min = 0.0, .max = 100.0, .min_open = true, .unit = "deg/s"}));
+      ->check(number_in(kTableRateRange));
   app->add_option("--span", o->arguments.span_deg, "turntable sweep through east, deg (0: from the expected band)")
-      ->check(number_in({.min = 0.0, .max = 360.0, .unit = "deg"}));
+      ->check(number_in(kSpanRange));
   app->add_option("--tilt", o->arguments.tilt_deg, "tilt of the input axis, deg")
-      ->check(number_in({.min = -90.0, .max = 90.0, .unit = "deg"}));
+      ->check(number_in(kTiltRange));
   app->add_option("--block", o->arguments.block, "analysis block length (s unless suffixed)");
   app->add_option("--out", o->arguments.out, "write the output trace (.csv or .npy)")->check(trace_file_name());
   app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");

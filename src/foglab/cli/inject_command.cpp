@@ -15,6 +15,7 @@
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/io/result_json.hpp"
+#include "foglab/procedures/command_arguments.hpp"
 #include "foglab/procedures/injector_sequence.hpp"
 
 namespace foglab::cli {
@@ -30,15 +31,11 @@ struct InjectCliOptions {
 };
 
 int run_inject_cli(const InjectCliOptions& o) {
-  const InjectFormat format = inject_format_for(o.out, o.format_given ? enum_from_name<InjectFormat>(o.format)
+  // A --format that --out contradicts fails before the config is read.
+  inject_format_for(o.out, o.format_given ? enum_from_name<InjectFormat>(o.format)
                                                                       : std::optional<InjectFormat>());
   const GyroConfig config = load_gyro(o.common);
-  InjectOptions opt;
-  opt.rate_rad_per_s = parse_rate_arg(o.rate, "--rate", derive(config));
-  opt.taus = o.taus;
-  opt.format = format;
-  opt.out_path = o.out;
-  opt.rate_label = o.rate;
+  InjectOptions opt = inject_options_from({o.rate, o.taus, o.format_given ? o.format : "", o.out}, config);
   // Without --out the sequence goes to stdout, unless --json (then stdout holds only the JSON object).
   if (o.out.empty() && !o.common.json) opt.text = [](std::string_view text) { std::cout << text; };
   const InjectResult r = run_inject(config, opt);

@@ -23,11 +23,10 @@ void add_log_options(CLI::App& app, LogOptions& o, bool with_applied, std::size_
   app.add_option("--units", o.units, "rate unit of the log: deg/h, deg/s, rad/s, lsb (default deg/h)")
       ->type_name("U");
   app.add_option("--gyro", o.gyro, "gyro configuration, for --units lsb")->type_name("GYRO.toml");
-  // A gyro log's sample rate: from one sample per 11.6 days (1e-6 Hz, a drift log) to 1e8 Hz (a 10 ns transit
-  // time, a 2 m coil, sampled every transit time). Outside, the sample times n / F overflow or underflow.
+  // kLogRateHzRange (procedures/rate_log.hpp).
   app.add_option("--rate-hz", o.rate_hz, "nominal sample rate, for a missing or jittered time column")
       ->type_name("F")
-      ->check(number_in({.min = 1e-6, .max = 1e8, .unit = "Hz"}));
+      ->check(number_in(kLogRateHzRange));
   app.add_option("--max-rows", o.max_rows,
                  fmt::format("refuse a log of more rows than this (default {}; memory grows with it)",
                              default_max_rows))

@@ -20,13 +20,11 @@ CLI::Validator whole_number_in(std::int64_t min, std::int64_t max) {
 }
 
 CLI::Validator number_in(NumberRange r) {
-  const std::string range = fmt::format("must lie in {}{:g}, {:g}{}{}{}", r.min_open ? '(' : '[', r.min, r.max,
-                                        r.max_open ? ')' : ']', *r.unit ? " " : "", r.unit);
+  const std::string range = number_range_text(r);
   return CLI::Validator(
       [r, range](std::string& text) {
         double v = 0.0;
-        const bool ok = parse_decimal(text, v) && std::isfinite(v) && (r.min_open ? v > r.min : v >= r.min) &&
-                        (r.max_open ? v < r.max : v <= r.max);
+        const bool ok = parse_decimal(text, v) && number_in_range(v, r);
         return ok ? std::string() : range + " (got '" + text + "')";
       },
       range.substr(std::string("must lie ").size()));  // the help shows "Z:in (0, 10]"

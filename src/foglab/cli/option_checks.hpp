@@ -15,6 +15,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "foglab/core/number_range.hpp"
+
 namespace foglab::cli {
 
 CLI::Validator whole_number_in(std::int64_t min, std::int64_t max);
@@ -24,13 +26,7 @@ CLI::Validator whole_number() {
   return whole_number_in(std::numeric_limits<T>::min(), std::numeric_limits<T>::max());
 }
 
-struct NumberRange {
-  double min = 0.0;
-  double max = 0.0;
-  bool min_open = false;
-  bool max_open = false;
-  const char* unit = "";  // appended to the message: "must lie in (0, 10] s"
-};
+// NumberRange: core/number_range.hpp (the library checks the same ranges with the same words).
 CLI::Validator number_in(NumberRange range);
 
 CLI::Validator non_empty_file_name();

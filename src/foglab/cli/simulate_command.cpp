@@ -11,7 +11,9 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/quantity.hpp"
 #include "foglab/io/result_json.hpp"
+#include "foglab/procedures/command_arguments.hpp"
 #include "foglab/procedures/constant_rate_run.hpp"
+#include "foglab/report/command_reports.hpp"
 #include "foglab/report/simulate_charts.hpp"
 
 namespace foglab::cli {
@@ -20,22 +22,14 @@ namespace {
 struct SimulateCliOptions {
   CommonOptions common;
   ReportOptions report;
-  std::string rate = "0";
-  std::string duration = "10";
-  std::string engine = "phase";
-  std::string out;
+  SimulateArguments run;  // --rate, --duration, --engine, --out (procedures/command_arguments.hpp)
   bool allow_long = false;
 };
 
 int run_simulate_cli(const SimulateCliOptions& o) {
   const GyroConfig config = load_gyro(o.common);
   const DerivedQuantities d = derive(config);
-  SimulateOptions opt;
-  opt.applied_rate_rad_per_s = parse_rate_arg(o.rate, "--rate", d);
-  opt.duration_s = parse_duration_s(o.duration, "--duration");
-  opt.engine = o.engine == "sample" ? EngineKind::kSample : EngineKind::kPhase;
-  opt.trace_path = o.out;
-  check_unambiguous_rate(opt.applied_rate_rad_per_s + d.earth_rate_input_rad_per_s, "--rate", o.rate, config);
+  SimulateOptions opt = simulate_options_from(o.run, config);
   const std::int64_t steps = simulate_steps(config, opt);
   check_report_option(o.report);
   check_run_time("simulate", "--duration", static_cast<double>(steps), opt.engine, config, o.allow_long,
@@ -56,13 +50,8 @@ int run_simulate_cli(const SimulateCliOptions& o) {
   const SimulateResult r = run_simulate(config, opt);
   if (progress) progress->finish();
   const nlohmann::ordered_json j = to_json(r);
-  if (charts) {
-    write_command_report(o.report.path, "simulate",
-                         fmt::format("foglab simulate: {}, {:.6g} deg/h applied, {} engine", config.name,
-                                     j["applied_rate_deg_per_h"].get<double>(), o.engine),
-                         config_to_json(config), j, charts->charts());
-  }
-  print_result(o.common, j, fmt::format("foglab simulate: {} on the {} engine", config.name, o.engine), r);
+  if (charts) write_simulate_report(o.report.path, config, j, charts->charts());
+  print_result(o.common, j, fmt::format("foglab simulate: {} on the {} engine", config.name, o.run.engine), r);
   return 0;
 }
 
@@ -73,10 +62,10 @@ Command register_simulate(CLI::App& root) {
   CLI::App* app = root.add_subcommand("simulate", "constant-rate closed-loop run");
   add_gyro_options(*app, o->common);
   add_report_options(*app, o->report);
-  app->add_option("--rate", o->rate, "applied rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->type_name("R");
-  app->add_option("--duration", o->duration, "run length (s unless suffixed: ms, min, h)")->type_name("T");
-  app->add_option("--engine", o->engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
-  app->add_option("--out", o->out, "write the output trace (.csv or .npy)")
+  app->add_option("--rate", o->run.rate, "applied rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->type_name("R");
+  app->add_option("--duration", o->run.duration, "run length (s unless suffixed: ms, min, h)")->type_name("T");
+  app->add_option("--engine", o->run.engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
+  app->add_option("--out", o->run.out, "write the output trace (.csv or .npy)")
       ->type_name("FILE")
       ->check(trace_file_name());
   add_allow_long_option(*app, o->allow_long);

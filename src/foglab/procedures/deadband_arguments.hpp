@@ -6,10 +6,17 @@
 #include <string>
 
 #include "foglab/config/gyro_config.hpp"
+#include "foglab/core/number_range.hpp"
 #include "foglab/procedures/deadband_options.hpp"
 #include "foglab/procedures/rate_arguments.hpp"
 
 namespace foglab {
+
+// A rate table turns at most ~100 deg/s while still resolving the earth rate's sine; the span is at most a turn; a
+// tilt beyond +-90 deg turns the axis over.
+inline constexpr NumberRange kTableRateRange{.min = 0.0, .max = 100.0, .min_open = true, .unit = "deg/s"};
+inline constexpr NumberRange kSpanRange{.min = 0.0, .max = 360.0, .unit = "deg"};
+inline constexpr NumberRange kTiltRange{.min = -90.0, .max = 90.0, .unit = "deg"};
 
 struct DeadbandArguments {
   std::string method = "injected";  // injected | turntable

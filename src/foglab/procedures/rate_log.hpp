@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "foglab/analysis/sweep_log.hpp"
+#include "foglab/core/number_range.hpp"
 #include "foglab/io/log_reader.hpp"
 
 namespace foglab {
@@ -32,6 +33,10 @@ inline constexpr double kMaxLogResets = 9007199254740992.0;
 // about four (time, output, applied, resets: 32 bytes a row, twice that while a vector grows), so 2e7 rows (~0.6 GB).
 inline constexpr std::size_t kDefaultAllanMaxRows = kDefaultMaxLogRows;
 inline constexpr std::size_t kDefaultAnalyzeMaxRows = 20'000'000;
+
+// A gyro log's sample rate: from one sample per 11.6 days (1e-6 Hz, a drift log) to 1e8 Hz (a 10 ns transit time, a
+// 2 m coil, sampled every transit time). Outside, the sample times n / F overflow or underflow.
+inline constexpr NumberRange kLogRateHzRange{.min = 1e-6, .max = 1e8, .unit = "Hz"};
 
 struct LogOptions {
   std::string path;
