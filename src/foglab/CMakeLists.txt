@@ -11,7 +11,7 @@ foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp loop/sa
                  DEPS foglab::plant foglab::stimulus fmt::fmt)
 foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/line_source.cpp io/log_reader.cpp io/delimited_log_reader.cpp io/json_lines_log_reader.cpp
-                 io/npy_log_reader.cpp io/timestamp_check.cpp io/progress.cpp io/json_check.cpp
+                 io/npy_log_reader.cpp io/array_log_reader.cpp io/timestamp_check.cpp io/progress.cpp io/json_check.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/allan_analysis.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/integrated_angle.cpp

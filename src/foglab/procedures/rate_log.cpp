@@ -93,7 +93,12 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
   OpenedLog log;
   log.to_deg_per_h = unit_to_deg_per_h(o.units, o.gyro);
   log.nominal_interval_s = o.rate_hz > 0.0 ? 1.0 / o.rate_hz : 0.0;
-  log.reader = open_log(o.path, o.max_rows);
+  if (o.open) {
+    log.reader = o.open();
+    log.reader->limit_rows(o.max_rows);
+  } else {
+    log.reader = open_log(o.path, o.max_rows);
+  }
   const LogReader& r = *log.reader;
 
   if (o.time_col == "none") {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +49,9 @@ struct LogOptions {
   double rate_hz = 0.0;     // nominal sample rate, 0 = from the time column
   std::size_t max_rows = kDefaultMaxLogRows;
   std::string profile;      // analyze: a file of time_s, applied_deg_per_h instead of an applied column
+  // Opens the log instead of the file at `path` (which then only names it in messages): arrays the caller holds,
+  // as the Python package's (io/array_log_reader.hpp). Everything after opening is the same as for a file.
+  std::function<std::unique_ptr<LogReader>()> open;
 };
 
 // The bound of a rate column in the log's own unit (to_deg_per_h: the factor to deg/h; units: its name).
