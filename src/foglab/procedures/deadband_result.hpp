@@ -185,6 +185,12 @@ void DeadbandResult::visit(V& v) const {
   v("zero_output", deadband_result_detail::ZeroOutputView{*this}, {.summary = true});
   v("theory_lower_deg_per_h", theory_lower_rad_per_s, rate("closed form lower edge", true));
   v("theory_upper_deg_per_h", theory_upper_rad_per_s, rate("closed form upper edge", true));
+  // The truth a study compares half_width_deg_per_h with (null when the closed form has no band).
+  std::optional<double> theory_half_width;
+  if (theory_lower_rad_per_s && theory_upper_rad_per_s) {
+    theory_half_width = 0.5 * (*theory_upper_rad_per_s - *theory_lower_rad_per_s);
+  }
+  v("theory_half_width_deg_per_h", theory_half_width, rate("closed form half width"));
   v("lsb_rate_deg_per_h", lsb_rate_rad_per_s, rate("LSB rate"));
   v("warnings", warnings, {});
   v("seed", seed, {});
