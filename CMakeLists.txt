@@ -8,6 +8,9 @@ option(FOGLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FOGLAB_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(FOGLAB_WERROR "Treat warnings as errors" OFF)
 option(FOGLAB_FUZZ "Build fuzz/ as libFuzzer binaries, everything instrumented (clang only; make fuzz)" OFF)
+# The Python package (python/: pybind11 against Debian's /usr/bin/python3, docs/studies.md). It links the layers
+# into a shared module, so they are built position-independent. Needs the report layer (Result.report()).
+option(FOGLAB_BUILD_PYTHON "Build the Python package foglab into build/python (pybind11, /usr/bin/python3)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -32,11 +35,22 @@ if(FOGLAB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(FOGLAB_BUILD_PYTHON AND NOT FOGLAB_BUILD_REPORT)
+  message(STATUS "foglab: FOGLAB_BUILD_PYTHON needs FOGLAB_BUILD_REPORT; the Python package is not built")
+  set(FOGLAB_BUILD_PYTHON OFF)
+endif()
+if(FOGLAB_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(FoglabTargets)
 
 add_subdirectory(src/foglab)
+if(FOGLAB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 include(FoglabInstall)
 
 if(FOGLAB_BUILD_TESTS)

@@ -10,7 +10,8 @@ WERROR ?= OFF
 export CCACHE_BASEDIR := $(CURDIR)
 LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # make sanitize: the whole suite under ASan + UBSan, in its own build folder (docs/reliability.md), at -O1 (the
-# sanitizers' usual level: Eigen-heavy files compile much faster than at -O3).
+# sanitizers' usual level: Eigen-heavy files compile much faster than at -O3). Without the Python package: a pybind
+# module under ASan needs libasan preloaded into the interpreter; `make test` runs the Python tests.
 SANITIZE_DIR ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1
 # make fuzz: every libFuzzer target of fuzz/ for FUZZ_SECONDS each (FUZZ_TARGETS="log_npy cli_args" for some).
@@ -44,7 +45,8 @@ run: build
 	@bash scripts/run-flagship $(BUILD_DIR)/foglab
 
 sanitize: deps
-	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DFOGLAB_BUILD_BENCH=OFF -DFOGLAB_WERROR=$(WERROR) \
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DFOGLAB_BUILD_BENCH=OFF -DFOGLAB_BUILD_PYTHON=OFF \
+	  -DFOGLAB_WERROR=$(WERROR) \
 	  $(LAUNCHER) \
 	  "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
 	  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
@@ -55,7 +57,7 @@ sanitize: deps
 
 fuzz: deps
 	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DFOGLAB_FUZZ=ON $(LAUNCHER) \
-	  -DFOGLAB_BUILD_TESTS=OFF -DFOGLAB_BUILD_BENCH=OFF $(CMAKE_FLAGS) >/dev/null
+	  -DFOGLAB_BUILD_TESTS=OFF -DFOGLAB_BUILD_BENCH=OFF -DFOGLAB_BUILD_PYTHON=OFF $(CMAKE_FLAGS) >/dev/null
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target foglab_fuzz_targets
 	@bash scripts/run-fuzz $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 

@@ -29,6 +29,21 @@ add_test(NAME package.consumer
                  "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${PROJECT_SOURCE_DIR}/cmake/FoglabPackageTest.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300)
+# The Python package (python/tests, pytest; label `python`): every binding against the CLI's --json, errors, arrays,
+# threads, studies on a LocalCluster. Alone (RUN_SERIAL): its thread and worker tests want both cores.
+if(FOGLAB_BUILD_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${FOGLAB_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 900 RUN_SERIAL TRUE
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FOGLAB_CLI=$<TARGET_FILE:foglab>;FOGLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # The installed package: cmake --install into a new prefix, then import it from there and run foglab-study.
+  add_test(NAME package.python
+           COMMAND ${CMAKE_COMMAND} -DFOGLAB_BUILD_DIR=${PROJECT_BINARY_DIR} -DBUILD_TYPE=$<CONFIG>
+                   -DPYTHON=${FOGLAB_PYTHON} -DSITE_DIR=${FOGLAB_PYTHON_SITE_DIR}
+                   -DGYRO_CONFIG=${PROJECT_SOURCE_DIR}/examples/chen2020.toml
+                   -P ${PROJECT_SOURCE_DIR}/cmake/FoglabPythonPackageTest.cmake)
+  set_tests_properties(package.python PROPERTIES LABELS "package;python" TIMEOUT 300)
+endif()
 # The 24 h soak (issue 11): `make soak`, not part of ctest.
 add_executable(foglab_soak soak/phase_engine_soak.cpp)
 target_link_libraries(foglab_soak PRIVATE foglab::loop GTest::gtest_main)

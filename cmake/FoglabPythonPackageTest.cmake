@@ -1,0 +1,35 @@
+# Script mode (cmake -P), the ctest package.python (tests/CMakeLists.txt): installs the build folder into a new prefix
+# (mktemp -d under the build folder, removed when the test passes), then imports foglab from PREFIX/SITE_DIR with
+# Debian's python3 and no other path (the build tree's package must not be the one found), runs a self-test through
+# it.
+#   -DFOGLAB_BUILD_DIR= -DBUILD_TYPE= -DPYTHON= -DSITE_DIR= -DGYRO_CONFIG=
+foreach(var FOGLAB_BUILD_DIR BUILD_TYPE PYTHON SITE_DIR GYRO_CONFIG)
+  if(NOT ${var})
+    message(FATAL_ERROR "FoglabPythonPackageTest.cmake: ${var} is required")
+  endif()
+endforeach()
+execute_process(COMMAND mktemp -d ${FOGLAB_BUILD_DIR}/python-package-test.XXXXXX OUTPUT_VARIABLE work
+                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+set(prefix ${work}/prefix)
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "python package test: ${what} failed (${status}); its files are kept in ${work}\n${out}")
+  endif()
+  message(STATUS "python package test: ${what}: ok\n${out}")
+endfunction()
+
+run("cmake --install" ${CMAKE_COMMAND} --install ${FOGLAB_BUILD_DIR} --prefix ${prefix} --config ${BUILD_TYPE})
+set(check [=[
+import os, sys, foglab
+site = os.path.realpath(sys.argv[1])
+assert os.path.realpath(foglab.__file__).startswith(site), foglab.__file__
+r = foglab.deadband(foglab.Gyro.load(sys.argv[2]).with_(**{"crosstalk.k": 1e-4, "loop.output_rate_hz": 4000.0}),
+                    from_=-60, to=60, sweep_rate=20)
+print("foglab", foglab.__version__, "from", foglab.__file__, "half width", r.half_width_deg_per_h, "deg/h")
+assert 10 < r.half_width_deg_per_h < 60
+]=])
+run("import foglab from the prefix" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH PYTHONNOUSERSITE=1
+    PYTHONPATH=${prefix}/${SITE_DIR} ${PYTHON} -c "${check}" ${prefix}/${SITE_DIR} ${GYRO_CONFIG})
+file(REMOVE_RECURSE ${work})
