@@ -1,7 +1,7 @@
 # Script mode (cmake -P), the ctest package.python (tests/CMakeLists.txt): installs the build folder into a new prefix
 # (mktemp -d under the build folder, removed when the test passes), then imports foglab from PREFIX/SITE_DIR with
 # Debian's python3 and no other path (the build tree's package must not be the one found), runs a self-test through
-# it.
+# it, and runs the installed foglab-study script's --help.
 #   -DFOGLAB_BUILD_DIR= -DBUILD_TYPE= -DPYTHON= -DSITE_DIR= -DGYRO_CONFIG=
 foreach(var FOGLAB_BUILD_DIR BUILD_TYPE PYTHON SITE_DIR GYRO_CONFIG)
   if(NOT ${var})
@@ -32,4 +32,5 @@ assert 10 < r.half_width_deg_per_h < 60
 ]=])
 run("import foglab from the prefix" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH PYTHONNOUSERSITE=1
     PYTHONPATH=${prefix}/${SITE_DIR} ${PYTHON} -c "${check}" ${prefix}/${SITE_DIR} ${GYRO_CONFIG})
+run("foglab-study --help" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH ${prefix}/bin/foglab-study --help)
 file(REMOVE_RECURSE ${work})

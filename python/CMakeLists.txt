@@ -43,3 +43,6 @@ add_dependencies(foglab_python foglab_python_files)
 
 install(TARGETS foglab_python LIBRARY DESTINATION ${FOGLAB_PYTHON_SITE_DIR}/foglab)
 install(FILES ${py_sources} DESTINATION ${FOGLAB_PYTHON_SITE_DIR}/foglab)
+# foglab-study: the study runner, finding the package under its own prefix first.
+configure_file(foglab-study.in ${PROJECT_BINARY_DIR}/python/foglab-study @ONLY)
+install(PROGRAMS ${PROJECT_BINARY_DIR}/python/foglab-study DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -26,7 +26,7 @@ struct ChartSeries {
   std::vector<double> min, max;  // the envelope, empty or aligned with y
   std::string min_label = "min";  // legend names of the envelope's edges (an interval: "lower", "upper")
   std::string max_label = "max";
-  std::string style = "line";    // "line" | "points" | "dashed"
+  std::string style = "line";    // "line" | "points" | "dashed" | "bars" (a histogram: one bar per x)
   int axis = 0;                  // 0: the left y axis, 1: the right one
 };
 

@@ -79,6 +79,9 @@
       if (s.style === 'points') {
         opts.paths = () => null;
         opts.points = {show: true, size: 4, stroke: color, fill: color};
+      } else if (s.style === 'bars') {
+        opts.paths = uPlot.paths.bars({size: [0.9, Infinity]});
+        opts.fill = fade(color, 0.45);
       } else if (s.style === 'dashed') {
         opts.dash = [8, 5];
         opts.width = 2;
