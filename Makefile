@@ -35,8 +35,12 @@ build: configure
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# make bench: the Google Benchmark suite, then bench/study_bench.py (the Python package and its study runner;
+# STUDY_BENCH_FLAGS=--smoke for a quick run).
+STUDY_BENCH_FLAGS ?=
 bench: build
 	@$(BUILD_DIR)/bench/foglab_bench --benchmark_counters_tabular=true
+	@PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/study_bench.py --cli $(BUILD_DIR)/foglab $(STUDY_BENCH_FLAGS)
 
 soak: build
 	@$(BUILD_DIR)/tests/foglab_soak
