@@ -11,24 +11,8 @@ foreach(var FOGLAB_BUILD_DIR BUILD_TYPE CONSUMER_DIR GYRO_CONFIG CXX_COMPILER)
   endif()
 endforeach()
 
-execute_process(COMMAND mktemp -d ${FOGLAB_BUILD_DIR}/package-test.XXXXXX OUTPUT_VARIABLE work
-                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-set(prefix ${work}/prefix)
-
-# run(WHAT command...): runs the command, quiet unless it fails; then prints its output and stops the test.
-# run_shown(WHAT command...): the same, its output printed in any case.
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "package test: ${what} failed (${status}); its files are kept in ${work}\n${out}")
-  endif()
-  message(STATUS "package test: ${what}: ok")
-  set(out "${out}" PARENT_SCOPE)
-endfunction()
-function(run_shown what)
-  run("${what}" ${ARGN})
-  message("${out}")
-endfunction()
+set(PACKAGE_TEST_NAME package-test)
+include(${CMAKE_CURRENT_LIST_DIR}/FoglabPackageTestCommon.cmake)
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${FOGLAB_BUILD_DIR} --prefix ${prefix} --config ${BUILD_TYPE})
 # Only the new prefix may provide foglab: no package registry, no other install found by accident.

@@ -8,17 +8,8 @@ foreach(var FOGLAB_BUILD_DIR BUILD_TYPE PYTHON SITE_DIR GYRO_CONFIG)
     message(FATAL_ERROR "FoglabPythonPackageTest.cmake: ${var} is required")
   endif()
 endforeach()
-execute_process(COMMAND mktemp -d ${FOGLAB_BUILD_DIR}/python-package-test.XXXXXX OUTPUT_VARIABLE work
-                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-set(prefix ${work}/prefix)
-
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "python package test: ${what} failed (${status}); its files are kept in ${work}\n${out}")
-  endif()
-  message(STATUS "python package test: ${what}: ok\n${out}")
-endfunction()
+set(PACKAGE_TEST_NAME python-package-test)
+include(${CMAKE_CURRENT_LIST_DIR}/FoglabPackageTestCommon.cmake)
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${FOGLAB_BUILD_DIR} --prefix ${prefix} --config ${BUILD_TYPE})
 set(check [=[
@@ -30,7 +21,7 @@ r = foglab.deadband(foglab.Gyro.load(sys.argv[2]).with_(**{"crosstalk.k": 1e-4, 
 print("foglab", foglab.__version__, "from", foglab.__file__, "half width", r.half_width_deg_per_h, "deg/h")
 assert 10 < r.half_width_deg_per_h < 60
 ]=])
-run("import foglab from the prefix" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH PYTHONNOUSERSITE=1
+run_shown("import foglab from the prefix" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH PYTHONNOUSERSITE=1
     PYTHONPATH=${prefix}/${SITE_DIR} ${PYTHON} -c "${check}" ${prefix}/${SITE_DIR} ${GYRO_CONFIG})
 run("foglab-study --help" ${CMAKE_COMMAND} -E env --unset=PYTHONPATH ${prefix}/bin/foglab-study --help)
 file(REMOVE_RECURSE ${work})
