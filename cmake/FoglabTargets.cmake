@@ -10,6 +10,11 @@ function(foglab_target_options target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
                                            -fno-math-errno)
+  # Position-independent for the Python module (FOGLAB_BUILD_PYTHON), yet linked statically: no symbol of ours is
+  # ever interposed, so GCC may inline and clone across a translation unit as it does for -fPIE.
+  if(CMAKE_POSITION_INDEPENDENT_CODE)
+    target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  endif()
   if(FOGLAB_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
