@@ -17,7 +17,6 @@
 #include "foglab/procedures/deadband_arguments.hpp"
 #include "foglab/procedures/firmware_selftest.hpp"
 #include "foglab/report/command_reports.hpp"
-#include "foglab/report/sweep_charts.hpp"
 
 namespace foglab::cli {
 namespace {
@@ -36,19 +35,19 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   DeadbandOptions opt = deadband_options_from(o.arguments, config);
   const std::string method(enum_to_name(opt.method));
   // The strategies other than the linear sweep: their result, its report (with its charts) and its print.
-  const auto finish = [&](const auto& result, const std::string& what, std::vector<Chart> charts) {
-    const nlohmann::ordered_json j = to_json(result);
-    const std::string title = "foglab deadband: " + config.name + ", " + what;
-    write_command_report(o.report.path, "deadband", title, config_to_json(config), j, std::move(charts));
-    print_result(o.common, j, title, result);
-    return 0;
-  };
   if (o.arguments.strategy == "firmware") {
-    return finish(run_firmware_selftest(config, opt), "self-test firmware in the loop", {});
+    const FirmwareSelftestResult f = run_firmware_selftest(config, opt);
+    const nlohmann::ordered_json j = to_json(f);
+    write_firmware_selftest_report(o.report.path, config, j);
+    print_result(o.common, j, deadband_strategy_title(config, "firmware"), f);
+    return 0;
   }
   if (o.arguments.strategy == "adaptive") {
     const AdaptiveSearchResult a = run_adaptive_search(config, opt);
-    return finish(a, "injected method, adaptive edge search", {adaptive_dwell_chart(a)});
+    const nlohmann::ordered_json j = to_json(a);
+    write_adaptive_search_report(o.report.path, config, a, j);
+    print_result(o.common, j, deadband_strategy_title(config, "adaptive"), a);
+    return 0;
   }
   check_run_time("deadband", opt.method == DeadbandMethod::kInjected ? "--sweep-rate" : "--table-rate",
                  sweep_duration_s(opt) / derive(config).tau_s, opt.engine, config, o.allow_long, o.common.quiet);

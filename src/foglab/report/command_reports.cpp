@@ -14,6 +14,11 @@ namespace foglab {
 
 nlohmann::ordered_json report_config_json(const GyroConfig& config) { return to_json(ConfigView{config}); }
 
+std::string deadband_strategy_title(const GyroConfig& config, const std::string& strategy) {
+  const char* what = strategy == "firmware" ? "self-test firmware in the loop" : "injected method, adaptive edge search";
+  return "foglab deadband: " + config.name + ", " + what;
+}
+
 void write_simulate_report(const std::string& path, const GyroConfig& config, const nlohmann::ordered_json& j,
                            std::vector<Chart> charts) {
   write_command_report(path, "simulate",
@@ -32,8 +37,14 @@ void write_deadband_report(const std::string& path, const GyroConfig& config, co
 void write_adaptive_search_report(const std::string& path, const GyroConfig& config, const AdaptiveSearchResult& r,
                                   const nlohmann::ordered_json& j) {
   if (path.empty()) return;
-  write_command_report(path, "deadband", "foglab deadband: " + config.name + ", injected method, adaptive edge search",
-                       report_config_json(config), j, {adaptive_dwell_chart(r)});
+  write_command_report(path, "deadband", deadband_strategy_title(config, "adaptive"), report_config_json(config), j,
+                       {adaptive_dwell_chart(r)});
+}
+
+void write_firmware_selftest_report(const std::string& path, const GyroConfig& config,
+                                    const nlohmann::ordered_json& j) {
+  write_command_report(path, "deadband", deadband_strategy_title(config, "firmware"), report_config_json(config), j,
+                       {});
 }
 
 void write_characterize_report(const std::string& path, const GyroConfig& config, const Characterization& c,

@@ -23,6 +23,10 @@ namespace foglab {
 // The "config" object of a page: the configuration section by section (procedures/gyro_info.hpp ConfigView).
 nlohmann::ordered_json report_config_json(const GyroConfig& config);
 
+// The title of a deadband run by another strategy than the linear sweep (adaptive, firmware): its page's and the
+// text header's.
+std::string deadband_strategy_title(const GyroConfig& config, const std::string& strategy);
+
 // simulate: `charts` from a SimulateCharts fed the run's output samples (report/simulate_charts.hpp).
 void write_simulate_report(const std::string& path, const GyroConfig& config, const nlohmann::ordered_json& result_json,
                            std::vector<Chart> charts);
@@ -30,6 +34,8 @@ void write_deadband_report(const std::string& path, const GyroConfig& config, co
                            const nlohmann::ordered_json& result_json);
 void write_adaptive_search_report(const std::string& path, const GyroConfig& config,
                                   const AdaptiveSearchResult& result, const nlohmann::ordered_json& result_json);
+void write_firmware_selftest_report(const std::string& path, const GyroConfig& config,
+                                    const nlohmann::ordered_json& result_json);
 void write_characterize_report(const std::string& path, const GyroConfig& config, const Characterization& result,
                                const nlohmann::ordered_json& result_json);
 // allan: one Allan chart per column, its intervals at `confidence`.
