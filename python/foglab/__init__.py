@@ -23,11 +23,13 @@ from ._foglab import (  # noqa: F401
     BoardResult,
     CharacterizeResult,
     DeadbandResult,
+    FirmwareSelftestResult,
     Gyro,
     GyroInfo,
     InjectResult,
     InputError,
     InternalError,
+    PlanResult,
     SimulateResult,
     SuppressionResult,
     __version__,
@@ -37,6 +39,7 @@ from ._foglab import (  # noqa: F401
     characterize,
     deadband,
     inject,
+    plan,
     simulate,
     suppression,
 )
@@ -44,11 +47,11 @@ from ._foglab import _toml_value
 
 __all__ = [
     "Gyro", "InputError", "InternalError", "simulate", "deadband", "inject", "characterize", "allan", "analyze",
-    "board", "suppression", "__version__",
+    "board", "suppression", "plan", "__version__",
 ]
 
-for _cls in (SimulateResult, DeadbandResult, AdaptiveSearchResult, CharacterizeResult, InjectResult, AllanResult,
-             AnalyzeResult, BoardResult, SuppressionResult, GyroInfo):
+for _cls in (SimulateResult, DeadbandResult, AdaptiveSearchResult, FirmwareSelftestResult, CharacterizeResult, InjectResult, AllanResult,
+             AnalyzeResult, BoardResult, SuppressionResult, GyroInfo, PlanResult):
     _attrs.install(_cls)
 
 

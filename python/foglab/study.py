@@ -5,7 +5,7 @@ A study file (TOML, docs/studies.md)::
     [study]
     name = "lot"
     gyro = "../examples/chen2020.toml"   # the base gyro, relative to the study file
-    procedure = "deadband"               # simulate | deadband | characterize | inject | suppression | info
+    procedure = "deadband"               # simulate | deadband | characterize | inject | suppression | plan | info
     seed = 2024                          # the study seed: each case's draws and noise seed derive from it
     draws = 200                          # random cases per grid point (when [vary] draws at random)
 
@@ -40,7 +40,7 @@ import tomllib
 
 import numpy as np
 
-PROCEDURES = ("simulate", "deadband", "characterize", "inject", "suppression", "info")
+PROCEDURES = ("simulate", "deadband", "characterize", "inject", "suppression", "plan", "info")
 DISTRIBUTIONS = ("normal", "lognormal", "uniform")
 STORE_FORMAT = "foglab-study-1"
 

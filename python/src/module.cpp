@@ -303,7 +303,8 @@ PYBIND11_MODULE(_foglab, m) {
       "deadband",
       [](const py::object& gyro, const std::string& method, const py::object& from, const py::object& to,
          const py::object& sweep_rate, const py::object& true_rate, double table_rate, double span, double tilt,
-         const py::object& block, const py::object& out, const std::string& engine, const std::string& strategy,
+         const py::object& block, const py::object& out, const std::optional<std::string>& engine,
+         const std::string& strategy,
          bool points, std::optional<std::int64_t> seed, bool allow_long) -> py::object {
         GyroConfig config = gyro_of(gyro);
         apply_seed(config, seed);
@@ -317,9 +318,18 @@ PYBIND11_MODULE(_foglab, m) {
         t.block = optional_text(block, "--block");
         t.out = path_text(out);
         check_out(t.out);
-        t.engine = engine;
+        t.engine = engine.value_or("");  // none: the strategy's own (the firmware's the sample engine)
         t.strategy = strategy;
         const DeadbandOptions opt = deadband_options_from(t, config);
+        if (t.strategy == "firmware") {
+          auto o = std::make_shared<FirmwareOutcome>();
+          o->config = config;
+          {
+            py::gil_scoped_release release;
+            o->result = run_firmware_selftest(config, opt);
+          }
+          return py::cast(o);
+        }
         if (t.strategy == "adaptive") {
           auto o = std::make_shared<AdaptiveOutcome>();
           o->config = config;
@@ -340,16 +350,21 @@ PYBIND11_MODULE(_foglab, m) {
           py::gil_scoped_release release;
           o->result = run_deadband(config, opt);
         }
+        // What the CLI prints on stderr as "foglab deadband: warning: ...", as Python warnings.
+        for (const std::string& w : o->result.warnings) {
+          if (PyErr_WarnEx(PyExc_RuntimeWarning, ("foglab deadband: " + w).c_str(), 1) != 0) throw py::error_already_set();
+        }
         return py::cast(o);
       },
       py::arg("gyro"), py::arg("method") = DeadbandArguments{}.method, py::arg("from_") = py::none(),
       py::arg("to") = py::none(), py::arg("sweep_rate") = py::none(), py::arg("true_rate") = DeadbandArguments{}.true_rate,
       py::arg("table_rate") = DeadbandArguments{}.table_rate_deg_per_s, py::arg("span") = DeadbandArguments{}.span_deg,
       py::arg("tilt") = DeadbandArguments{}.tilt_deg, py::arg("block") = py::none(), py::arg("out") = py::none(),
-      py::arg("engine") = DeadbandArguments{}.engine, py::arg("strategy") = DeadbandArguments{}.strategy,
+      py::arg("engine") = py::none(), py::arg("strategy") = DeadbandArguments{}.strategy,
       py::arg("points") = true, py::arg("seed") = py::none(), py::arg("allow_long") = false,
       doc("Measures the dead band: the simulated-rate self-test (method='injected') or the turntable; "
-          "strategy='adaptive' returns an AdaptiveSearchResult. points=False is --no-points.",
+          "strategy='adaptive' returns an AdaptiveSearchResult, strategy='firmware' a FirmwareSelftestResult (the "
+          "self-test firmware in the loop). points=False is --no-points.",
           &cli::register_deadband, "deadband")
           .c_str());
 
@@ -521,6 +536,20 @@ PYBIND11_MODULE(_foglab, m) {
       doc("Compares dead-band suppression methods by the injected self-test (methods: a list or a comma-separated "
           "string).",
           &cli::register_suppression, "suppression")
+          .c_str());
+
+  m.def(
+      "plan",
+      [](const py::object& gyro, const py::object& precision, std::optional<std::int64_t> seed) {
+        GyroConfig config = gyro_of(gyro);
+        apply_seed(config, seed);
+        const double p = parse_precision(quantity_text(precision, "--precision"));
+        return std::make_shared<PlanOutcome>(PlanOutcome{plan_deadband(config, p)});
+      },
+      py::arg("gyro"), py::arg("precision") = kDefaultPlanPrecision, py::arg("seed") = py::none(),
+      doc("Before any run, what each dead-band method needs on this gyro (closed forms): precision as a fraction "
+          "(0.02) or a string (\"2%\").",
+          &cli::register_plan, "plan")
           .c_str());
 
   // The study report (foglab/study.py): a page of foglab's reports from charts given as dicts.

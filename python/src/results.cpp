@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 
 #include "foglab/config/derived.hpp"
+#include "foglab/io/json_check.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/io/result_text.hpp"
 #include "foglab/report/command_reports.hpp"
@@ -105,7 +106,7 @@ OutputSample SimulateTrace::at(std::size_t i) const {
 }
 
 py::object json_to_py(const nlohmann::ordered_json& j) {
-  check_json_finite(j);
+  check_finite_json(j);
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
@@ -154,6 +155,14 @@ void bind_results(py::module_& m) {
       .def("report",
            [](const AdaptiveOutcome& o, const py::object& path) {
              write_adaptive_search_report(fs_path(path), o.config, o.result, outcome_json(o));
+           },
+           py::arg("path"), report_doc);
+  bind_outcome<FirmwareOutcome>(m, "FirmwareSelftestResult",
+                                "The result of foglab.deadband(strategy='firmware') (foglab deadband --strategy "
+                                "firmware --json).")
+      .def("report",
+           [](const FirmwareOutcome& o, const py::object& path) {
+             write_firmware_selftest_report(fs_path(path), o.config, outcome_json(o));
            },
            py::arg("path"), report_doc);
   bind_outcome<CharacterizeOutcome>(m, "CharacterizeResult",
@@ -223,6 +232,7 @@ void bind_results(py::module_& m) {
   bind_outcome<BoardOutcome>(m, "BoardResult", "The result of foglab.board (foglab board --json).");
   bind_outcome<SuppressionOutcome>(m, "SuppressionResult",
                                    "The result of foglab.suppression (foglab suppression --json).");
+  bind_outcome<PlanOutcome>(m, "PlanResult", "The result of foglab.plan (foglab plan --json).");
   bind_outcome<InfoOutcome>(m, "GyroInfo", "Gyro.info(): derived quantities and the closed-form dead band (foglab "
                                            "info --json).");
 }

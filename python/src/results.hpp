@@ -21,7 +21,9 @@
 #include "foglab/procedures/allan_log.hpp"
 #include "foglab/procedures/board_run.hpp"
 #include "foglab/procedures/constant_rate_run.hpp"
+#include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
+#include "foglab/procedures/firmware_selftest.hpp"
 #include "foglab/procedures/gyro_info.hpp"
 #include "foglab/procedures/injector_sequence.hpp"
 #include "foglab/procedures/log_analysis.hpp"
@@ -55,6 +57,10 @@ struct AdaptiveOutcome {
   GyroConfig config;
   AdaptiveSearchResult result;
 };
+struct FirmwareOutcome {
+  GyroConfig config;
+  FirmwareSelftestResult result;
+};
 struct CharacterizeOutcome {
   GyroConfig config;
   Characterization result;
@@ -77,6 +83,9 @@ struct BoardOutcome {
 };
 struct SuppressionOutcome {
   SuppressionComparison result;
+};
+struct PlanOutcome {
+  DeadbandPlan result;
 };
 struct InfoOutcome {
   GyroInfo result;

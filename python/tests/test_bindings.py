@@ -151,3 +151,12 @@ def test_reports_are_the_clis(gyros, tmp_path):
     foglab.simulate(PAPER, rate=0.2, duration=2).report(tmp_path / "s.html")
     run_cli("simulate", PAPER, "--rate", "0.2", "--duration", "2", "--quiet", "--report", tmp_path / "sc.html")
     assert page_data(tmp_path / "s.html") == page_data(tmp_path / "sc.html")
+
+
+def test_plan_and_the_firmware_strategy(gyros):
+    same(foglab.plan(PAPER), "plan", PAPER)
+    same(foglab.plan(PAPER, precision="5%"), "plan", PAPER, "--precision", "5%")
+    path, g = gyros["fast"]
+    r = foglab.deadband(g, strategy="firmware", engine="phase")
+    assert isinstance(r, foglab.FirmwareSelftestResult) and r.strategy == "firmware"
+    same(r, "deadband", path, "--strategy", "firmware", "--engine", "phase", "--quiet")
