@@ -32,12 +32,37 @@ def test_python_runs_while_an_engine_runs():
     assert ticks > 1000 * elapsed, f"{ticks} Python iterations in {elapsed:.2f} s beside the engine"
 
 
+def _child(barrier, out):
+    """One engine in a process of its own, timed from a common start (the import is not timed)."""
+    barrier.wait()
+    t0 = time.time()
+    run()
+    out.put((t0, time.time()))
+
+
+def two_processes():
+    """The wall time of two engines in two processes at once: what this machine gives two workers right now."""
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("spawn")
+    barrier, out = ctx.Barrier(2), ctx.Queue()
+    procs = [ctx.Process(target=_child, args=(barrier, out)) for _ in range(2)]
+    for p in procs:
+        p.start()
+    spans = [out.get(timeout=120) for _ in procs]
+    for p in procs:
+        p.join()
+    return max(e for _, e in spans) - min(b for b, _ in spans)
+
+
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
 def test_two_threads_beat_one_after_the_other():
-    """Loose: two engines in two threads take less than 1/1.3 of running them in turn, in the best of three tries.
-    Timing cannot show it while other jobs hold the cores (a load average above 1 besides this test): then the
-    test is skipped, saying so; test_python_runs_while_an_engine_runs shows the GIL released without timing."""
-    best = 0.0
+    """Two engines in two threads take less than 1/1.3 of running them in turn (best of three). On a machine that
+    other jobs load, timing cannot show that: then two processes running the same engines at once are the
+    reference, and the threads must do as well as they do (within 15 %); when even two processes do not reach
+    1.3x, the test is skipped, saying so (test_python_runs_while_an_engine_runs shows the GIL released without
+    timing)."""
+    best = best_procs = 0.0
     for _ in range(3):
         t0 = time.perf_counter()
         run()
@@ -52,7 +77,9 @@ def test_two_threads_beat_one_after_the_other():
         best = max(best, serial / (time.perf_counter() - t0))
         if best > 1.3:
             return
-    load = os.getloadavg()[0]
-    if load > 2.0:  # this test itself keeps about one core busy
-        pytest.skip(f"speed-up {best:.2f} with a load average of {load:.1f} on {os.cpu_count()} cores")
-    assert best > 1.3, f"speed-up {best:.2f} (load average {load:.1f})"
+        best_procs = max(best_procs, serial / two_processes())
+        if best >= 0.85 * best_procs and best_procs >= 1.3:
+            return
+    if best_procs < 1.3:
+        pytest.skip(f"the machine gives no two cores now: two processes {best_procs:.2f}x, two threads {best:.2f}x")
+    assert best >= 0.85 * best_procs, f"two threads {best:.2f}x against two processes {best_procs:.2f}x"
