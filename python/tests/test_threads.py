@@ -62,7 +62,7 @@ def test_two_threads_beat_one_after_the_other():
     reference, and the threads must do as well as they do (within 15 %); when even two processes do not reach
     1.3x, the test is skipped, saying so (test_python_runs_while_an_engine_runs shows the GIL released without
     timing)."""
-    best = best_procs = 0.0
+    tries = []  # (threads, processes) speed-ups of each try, measured back to back
     for _ in range(3):
         t0 = time.perf_counter()
         run()
@@ -74,12 +74,14 @@ def test_two_threads_beat_one_after_the_other():
             t.start()
         for t in threads:
             t.join()
-        best = max(best, serial / (time.perf_counter() - t0))
-        if best > 1.3:
+        speedup = serial / (time.perf_counter() - t0)
+        if speedup > 1.3:
             return
-        best_procs = max(best_procs, serial / two_processes())
-        if best >= 0.85 * best_procs and best_procs >= 1.3:
+        procs = serial / two_processes()
+        if procs >= 1.3 and speedup >= 0.85 * procs:
             return
-    if best_procs < 1.3:
-        pytest.skip(f"the machine gives no two cores now: two processes {best_procs:.2f}x, two threads {best:.2f}x")
-    assert best >= 0.85 * best_procs, f"two threads {best:.2f}x against two processes {best_procs:.2f}x"
+        tries.append((speedup, procs))
+    said = ", ".join(f"threads {t:.2f}x, processes {p:.2f}x" for t, p in tries)
+    if all(p < 1.3 for _, p in tries):
+        pytest.skip(f"the machine gives no two cores now ({said})")
+    pytest.fail(f"two threads do not run as two processes do ({said})")
