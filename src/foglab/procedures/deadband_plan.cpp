@@ -41,12 +41,16 @@ void fill_rates(MethodPlan& m, const BandModel& b, double arw, double s) {
 std::optional<BandModel> band_model(const GyroConfig& c) {
   const auto phase = lock_interval_phase(c);
   if (!phase || !(phase->upper_rad > phase->lower_rad)) return std::nullopt;
+  return band_model_from_phase(c, *phase);
+}
+
+BandModel band_model_from_phase(const GyroConfig& c, const PhaseInterval& phase) {
   const DerivedQuantities d = derive(c);
   const double range = ramp_range_max_rad(c.loop.ramp_reset) - ramp_range_min_rad(c.loop.ramp_reset);
   BandModel b;
-  b.center_rad_per_s = 0.5 * (phase->lower_rad + phase->upper_rad) / d.sagnac_scale_s;
-  b.half_width_rad_per_s = 0.5 * (phase->upper_rad - phase->lower_rad) / d.sagnac_scale_s;
-  b.k_effective = (phase->upper_rad - phase->lower_rad) / range;
+  b.center_rad_per_s = 0.5 * (phase.lower_rad + phase.upper_rad) / d.sagnac_scale_s;
+  b.half_width_rad_per_s = 0.5 * (phase.upper_rad - phase.lower_rad) / d.sagnac_scale_s;
+  b.k_effective = (phase.upper_rad - phase.lower_rad) / range;
   b.time_constant_s = d.tau_s / b.k_effective;
   const double arw = deg_per_sqrt_h_to_rad_per_sqrt_s(c.noise.arw_deg_per_sqrt_h);
   b.sigma_phi_rad = d.sagnac_scale_s * arw / std::sqrt(d.tau_s);

@@ -31,6 +31,7 @@
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/core/enum_names.hpp"
 #include "foglab/core/result_field.hpp"
+#include "foglab/loop/lock_theory.hpp"
 
 namespace foglab {
 
@@ -47,6 +48,8 @@ struct BandModel {
 
 // nullopt when the gyro has no closed-form band (no crosstalk, or circuit crosstalk: see `characterize`).
 std::optional<BandModel> band_model(const GyroConfig& config);
+// The same from a Sagnac-phase lock interval found otherwise (a characterisation of the sample engine).
+BandModel band_model_from_phase(const GyroConfig& config, const PhaseInterval& phase);
 
 enum class PlanMethod { kInjected, kAdaptive, kTurntable };
 inline constexpr std::array kPlanMethodNames{std::pair{std::string_view("injected"), PlanMethod::kInjected},
@@ -118,7 +121,7 @@ double parse_precision(const std::string& text);
 // InputError naming --precision outside (0, 0.5], or a gyro without a closed-form band.
 DeadbandPlan plan_deadband(const GyroConfig& config, double precision);
 
-// The precision deadband's defaults are chosen for (lag and resolution at most 2 % of the half width).
+// The precision `foglab plan` and the Python package's plan() take by default (2 % of the half width).
 inline constexpr double kDefaultPlanPrecision = 0.02;
 
 }  // namespace foglab

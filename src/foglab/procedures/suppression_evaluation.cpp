@@ -16,6 +16,7 @@
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/ramp.hpp"
 #include "foglab/loop/sample_engine.hpp"
+#include "foglab/procedures/deadband_plan.hpp"
 
 namespace foglab {
 namespace {
@@ -107,14 +108,11 @@ SuppressionDesign suppression_design(const GyroConfig& config, EngineKind engine
     throw InputError(located_message(config.source_file, config.line_of("crosstalk.model"), "crosstalk.model",
                                      "the gyro has no dead band: nothing for a suppression method to remove"));
   }
-  const double ks = derive(config).sagnac_scale_s;
-  const std::optional<PhaseInterval> band = PhaseInterval{phase->lower_rad / ks, phase->upper_rad / ks};
-  const double range = ramp_range_max_rad(config.loop.ramp_reset) - ramp_range_min_rad(config.loop.ramp_reset);
-  const double k_eff = (phase->upper_rad - phase->lower_rad) / range;
+  const BandModel band = band_model_from_phase(config, *phase);
   SuppressionDesign d;
-  d.centre_rad_per_s = 0.5 * (band->lower_rad + band->upper_rad);
-  d.half_width_rad_per_s = 0.5 * (band->upper_rad - band->lower_rad);
-  d.time_constant_s = derive(config).tau_s / k_eff;
+  d.centre_rad_per_s = band.center_rad_per_s;
+  d.half_width_rad_per_s = band.half_width_rad_per_s;
+  d.time_constant_s = band.time_constant_s;
   return d;
 }
 
