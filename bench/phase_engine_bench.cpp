@@ -40,6 +40,20 @@ void BM_PhaseEngine(benchmark::State& state) {
 }
 BENCHMARK(BM_PhaseEngine)->Args({0, 1})->Args({1, 1})->Args({0, 0})->Unit(benchmark::kMillisecond);
 
+// The paper's gyro with linear crosstalk at a constant rate in deg/s: at high rates the bipolar ramp resets every
+// few transit times (2 pi / phi_s; 45 deg/s is phi_s = 2.8 rad), the case where its reset branch is taken often.
+void BM_PhaseEngineRate(benchmark::State& state) {
+  const double rate_deg_per_s = static_cast<double>(state.range(0));
+  PhaseEngine e(paper_gyro(0.0, true), std::make_shared<ConstantRate>(rate_deg_per_s * kPi / 180.0));
+  for (auto _ : state) {
+    e.advance(kSteps);
+    benchmark::DoNotOptimize(e.unwrapped_ramp_rad());
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+  state.SetLabel(std::to_string(state.range(0)) + " deg/s");
+}
+BENCHMARK(BM_PhaseEngineRate)->Arg(1)->Arg(10)->Arg(45)->Unit(benchmark::kMillisecond);
+
 // The paper's gyro with each [suppression] method of the phase engine (0 none, 2 phase jumps every 1 ms,
 // 3 zero-mean 2 pi, 4 random dither: the SuppressionMethod order).
 void BM_PhaseEngineSuppression(benchmark::State& state) {
@@ -87,9 +101,10 @@ void BM_BareLoop(benchmark::State& state) {
         const std::int64_t err = drive[i] + delta * lsb + xt[code];
         s -= static_cast<std::int64_t>((static_cast<__int128>(err) * gain_q) >> 32);
         r += s;
-        const std::int64_t jump = static_cast<std::int64_t>(r >= kTwoPiUnits) - static_cast<std::int64_t>(r <= -kTwoPiUnits);
-        r -= jump * kTwoPiUnits;
-        resets += jump != 0;
+        if (static_cast<std::uint64_t>(r + (kTwoPiUnits - 1)) > static_cast<std::uint64_t>(2 * kTwoPiUnits - 2)) [[unlikely]] {
+          r -= r > 0 ? kTwoPiUnits : -kTwoPiUnits;  // the reset as RampAccumulator<kBipolar> takes it: a branch
+          ++resets;
+        }
         sum += s;
       }
     }

@@ -42,8 +42,12 @@ struct RampAccumulator final {
       jump = shifted >> kPhaseBits;
       r = (shifted & (kTwoPiUnits - 1)) - kPiUnits;
     } else {
-      jump = static_cast<std::int64_t>(r >= kTwoPiUnits) - static_cast<std::int64_t>(r <= -kTwoPiUnits);
-      r -= jump * kTwoPiUnits;
+      // r in (-2 pi, 2 pi) <=> r + 2 pi - 1 in [0, 4 pi - 2] (one unsigned compare). A branch, not a select: at the
+      // small rates of a dead-band sweep a reset is rare, and the branch keeps the compare off the loop's chain.
+      if (static_cast<std::uint64_t>(r + (kTwoPiUnits - 1)) > static_cast<std::uint64_t>(2 * kTwoPiUnits - 2)) [[unlikely]] {
+        jump = r > 0 ? 1 : -1;
+        r -= jump * kTwoPiUnits;
+      }
     }
     ramp = r;
     return jump;
