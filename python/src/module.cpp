@@ -52,6 +52,8 @@ struct Board {
 // float (the shortest text that parses back to the same double), so "0.2" and 0.2 give the same bits.
 std::string quantity_text(const py::handle& v, const std::string& option) {
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  // An int as the CLI's text ("-1", not "-1.0"), so that messages quote what was given.
+  if (py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v)) return py::str(v).cast<std::string>();
   if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__float__")) {
     throw py::type_error(option + ": expected a number or a string with a unit, got " +
                          py::repr(v).cast<std::string>());
@@ -302,7 +304,8 @@ PYBIND11_MODULE(_foglab, m) {
   m.def(
       "deadband",
       [](const py::object& gyro, const std::string& method, const py::object& from, const py::object& to,
-         const py::object& sweep_rate, const py::object& true_rate, double table_rate, double span, double tilt,
+         const py::object& sweep_rate, const py::object& true_rate, const py::object& table_rate,
+         const py::object& span, const py::object& tilt,
          const py::object& block, const py::object& out, const std::optional<std::string>& engine,
          const std::string& strategy,
          bool points, std::optional<std::int64_t> seed, bool allow_long) -> py::object {
@@ -312,9 +315,9 @@ PYBIND11_MODULE(_foglab, m) {
         t.method = method;
         t.sweep = {optional_text(from, "--from"), optional_text(to, "--to"), optional_text(sweep_rate, "--sweep-rate")};
         t.true_rate = quantity_text(true_rate, "--true-rate");
-        t.table_rate_deg_per_s = table_rate;
-        t.span_deg = span;
-        t.tilt_deg = tilt;
+        t.table_rate = optional_text(table_rate, "--table-rate");
+        t.span = optional_text(span, "--span");
+        t.tilt = optional_text(tilt, "--tilt");
         t.block = optional_text(block, "--block");
         t.out = path_text(out);
         check_out(t.out);
@@ -358,8 +361,7 @@ PYBIND11_MODULE(_foglab, m) {
       },
       py::arg("gyro"), py::arg("method") = DeadbandArguments{}.method, py::arg("from_") = py::none(),
       py::arg("to") = py::none(), py::arg("sweep_rate") = py::none(), py::arg("true_rate") = DeadbandArguments{}.true_rate,
-      py::arg("table_rate") = DeadbandArguments{}.table_rate_deg_per_s, py::arg("span") = DeadbandArguments{}.span_deg,
-      py::arg("tilt") = DeadbandArguments{}.tilt_deg, py::arg("block") = py::none(), py::arg("out") = py::none(),
+      py::arg("table_rate") = py::none(), py::arg("span") = py::none(), py::arg("tilt") = py::none(), py::arg("block") = py::none(), py::arg("out") = py::none(),
       py::arg("engine") = py::none(), py::arg("strategy") = DeadbandArguments{}.strategy,
       py::arg("points") = true, py::arg("seed") = py::none(), py::arg("allow_long") = false,
       doc("Measures the dead band: the simulated-rate self-test (method='injected') or the turntable; "
@@ -397,12 +399,12 @@ PYBIND11_MODULE(_foglab, m) {
   m.def(
       "inject",
       [](const py::object& gyro, const py::object& rate, std::int64_t taus, const std::optional<std::string>& format,
-         const py::object& out, std::optional<std::int64_t> seed) {
+         const py::object& out, std::optional<std::int64_t> seed, const std::string& accumulator_start, bool force) {
         auto o = std::make_shared<InjectOutcome>();
         GyroConfig config = gyro_of(gyro);
         apply_seed(config, seed);
-        InjectOptions opt = inject_options_from({quantity_text(rate, "--rate"), taus, format.value_or(""), path_text(out)},
-                                                config);
+        InjectOptions opt = inject_options_from(
+            {quantity_text(rate, "--rate"), taus, format.value_or(""), path_text(out), accumulator_start, force}, config);
         {
           py::gil_scoped_release release;
           if (opt.out_path.empty()) opt.text = [o](std::string_view text) { o->text += text; };
@@ -411,7 +413,8 @@ PYBIND11_MODULE(_foglab, m) {
         return o;
       },
       py::arg("gyro"), py::arg("rate"), py::arg("taus"), py::arg("format") = py::none(), py::arg("out") = py::none(),
-      py::arg("seed") = py::none(),
+      py::arg("seed") = py::none(), py::arg("accumulator_start") = InjectArguments{}.accumulator_start,
+      py::arg("force") = false,
       doc("The injector's step sequence (result.text without out=, else written to the file).", &cli::register_inject,
           "inject")
           .c_str());

@@ -1,7 +1,7 @@
 # One library per layer (STYLE.md point 7); the CLI on top.
-foglab_add_layer(core SOURCES core/error.cpp core/safe_text.cpp core/input_file.cpp core/quantity.cpp
+foglab_add_layer(core SOURCES core/error.cpp core/safe_text.cpp core/input_file.cpp core/quantity.cpp core/did_you_mean.cpp
                  DEPS Boost::headers)
-foglab_add_layer(config SOURCES config/load_config.cpp config/config_toml.cpp config/crosstalk_table_csv.cpp config/derived.cpp config/board_config.cpp
+foglab_add_layer(config SOURCES config/load_config.cpp config/config_toml.cpp config/config_template.cpp config/crosstalk_table_csv.cpp config/derived.cpp config/board_config.cpp
                  DEPS foglab::core tomlplusplus::tomlplusplus fmt::fmt)
 foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp plant/detector_noise.cpp
                  DEPS foglab::config)
@@ -24,7 +24,7 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/board_run.cpp procedures/gyro_info.cpp procedures/rate_log.cpp procedures/allan_log.cpp
                  procedures/run_time_estimate.cpp procedures/rate_arguments.cpp procedures/deadband_arguments.cpp
                  procedures/deadband_plan.cpp procedures/firmware_selftest.cpp ${PROJECT_SOURCE_DIR}/hw/firmware/fog_selftest.c
-                 procedures/command_arguments.cpp
+                 procedures/command_arguments.cpp procedures/inject_formats.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # The self-test firmware (hw/firmware, C11) runs in the loop of procedures/firmware_selftest.cpp as it is.
 target_include_directories(foglab_procedures PRIVATE ${PROJECT_SOURCE_DIR}/hw/firmware)
@@ -53,10 +53,10 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
                    DEPENDS ${report_inputs} ${PROJECT_SOURCE_DIR}/cmake/FoglabEmbed.cmake
                    COMMENT "Embedding the report assets (uPlot, report_page.js/.css)" VERBATIM)
 foglab_add_layer(report SOURCES report/envelope_decimator.cpp report/report_page.cpp report/sweep_charts.cpp
-                 report/simulate_charts.cpp report/analysis_charts.cpp report/command_reports.cpp report/result_tables.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+                 report/simulate_charts.cpp report/analysis_charts.cpp report/command_reports.cpp report/report_summary.cpp report/result_tables.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
                  DEPS foglab::procedures foglab::analysis foglab::io nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(foglab_report PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
-foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/info_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
+foglab_add_layer(cli_lib SOURCES cli/common.cpp cli/help_text.cpp cli/info_command.cpp cli/init_command.cpp cli/completion_command.cpp cli/simulate_command.cpp cli/characterize_command.cpp cli/inject_command.cpp cli/deadband_command.cpp
                  cli/log_options.cpp cli/allan_command.cpp cli/analyze_command.cpp cli/board_command.cpp
                  cli/suppression_command.cpp cli/plan_command.cpp cli/report_options.cpp cli/parse_entry.cpp
                  cli/option_checks.cpp
@@ -70,3 +70,24 @@ target_link_libraries(foglab PRIVATE foglab::cli_lib)
 target_compile_definitions(foglab PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")
 foglab_target_options(foglab)
 set_target_properties(foglab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The bash completion script (from the CLI's option tree: `foglab completion bash`) and the man page (help2man, from
+# `foglab --help` and `foglab help COMMAND`), written after each link of foglab and installed by `cmake --install`.
+include(GNUInstallDirs)
+set(FOGLAB_COMPLETION ${PROJECT_BINARY_DIR}/share/foglab.bash)
+set(FOGLAB_MAN_PAGE ${PROJECT_BINARY_DIR}/share/foglab.1)
+find_program(HELP2MAN help2man)
+set(foglab_share_commands COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share
+    COMMAND sh -c "$<TARGET_FILE:foglab> completion bash > ${FOGLAB_COMPLETION}")
+if(HELP2MAN)
+  list(APPEND foglab_share_commands COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section 1
+       --name "a laboratory for digital closed-loop fiber-optic gyroscopes"
+       --include ${PROJECT_SOURCE_DIR}/docs/foglab.h2m --output ${FOGLAB_MAN_PAGE} $<TARGET_FILE:foglab>)
+else()
+  message(STATUS "foglab: help2man not found (scripts/install-deps installs it): no man page")
+endif()
+add_custom_command(TARGET foglab POST_BUILD ${foglab_share_commands} VERBATIM)
+install(FILES ${FOGLAB_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME foglab)
+if(HELP2MAN)
+  install(FILES ${FOGLAB_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()

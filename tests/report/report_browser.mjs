@@ -6,7 +6,11 @@
 //  - the page's numbers are the run's: the JSON embedded in the page equals the --json output, and every scalar of
 //    it (arrays of up to 64 values included) stands in the page's table with the same value, read back from the
 //    DOM text (a double shown by JS's shortest round-trip form reads back to the same double).
-// A screenshot of the page is left in WORK/CASE.png.
+//  - the summary card at the top (issue 15): every number it shows is the --json value at its path, rounded (within
+//    half a unit of its last digit shown); no number printed outside the folded table of every number has more than
+//    6 significant digits; each legend entry is a name alone (no "--" of a value without a cursor) and no envelope
+//    edge (min/max, lower/upper) is listed.
+// A screenshot of the page is left in WORK/CASE.png, and its print to PDF in WORK/CASE.pdf.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
@@ -104,9 +108,19 @@ try {
     const keyed = {};
     for (const e of document.querySelectorAll('[data-key]')) keyed[e.getAttribute('data-key')] = e.textContent;
     const data = JSON.parse(document.getElementById('foglab-data').textContent);
-    return { charts, keyed, data, seed: document.getElementById('foglab-seed').textContent };
+    const summary = [...document.querySelectorAll('#summary [data-summary-key]')].map(
+        (e) => [e.getAttribute('data-summary-key'), e.textContent]);
+    // The page's text as a reader sees it, without the folded table of every number.
+    const copy = document.getElementById('report').cloneNode(true);
+    for (const d of copy.querySelectorAll('details.all-numbers')) d.remove();
+    const legends = [...document.querySelectorAll('.u-legend .u-series')]
+        .filter((e) => e.style.display !== 'none').map((e) => e.textContent);
+    return { charts, keyed, data, summary, legends, text: copy.textContent,
+             seed: document.getElementById('foglab-seed').textContent };
   });
   await page.screenshot({ path: join(work, caseName + '.png'), fullPage: true });
+  await page.emulateMedia({ media: 'print' });
+  await page.pdf({ path: join(work, caseName + '.pdf'), printBackground: false });
   await context.close();
   check(errors.length === 0, 'console errors: ' + errors.join(' | '));
   check(requests.length === 0, 'network requests: ' + [...new Set(requests)].join(', '));
@@ -142,6 +156,28 @@ for (const [path, value] of leaves) {
 check(numbers >= 5, `only ${numbers} numbers compared`);
 check(Object.keys(shown.keyed).length === leaves.length, 'the page shows values the --json output does not hold');
 if (result.seed !== undefined) check(shown.seed === String(result.seed), `seed on the page ${shown.seed}`);
+
+// The summary card: its numbers are the --json values at their paths, rounded to the digits shown.
+const at = (path) => path.replace(/\[(\d+)\]/g, '.$1').split('.').reduce((v, k) => (v == null ? v : v[k]), result);
+check(shown.summary.length >= 2, `summary card: ${shown.summary.length} values`);
+for (const [path, text] of shown.summary) {
+  const value = at(path);
+  if (typeof value !== 'number') { check(text === String(value), `summary ${path}: '${text}', --json ${value}`); continue; }
+  const m = /^(-?\d*)(?:\.(\d+))?(?:e([-+]?\d+))?$/.exec(text);
+  if (!m) { failures.push(`summary ${path}: '${text}' is not a number`); continue; }
+  const decimals = (m[2] || '').length - Number(m[3] || 0);
+  const tolerance = 0.5 * 10 ** -decimals * (1 + 1e-9) + Math.abs(value) * 1e-12;
+  check(Math.abs(Number(text) - value) <= tolerance, `summary ${path}: '${text}' is not --json's ${value} rounded`);
+}
+// Every number printed for a reader has at most 6 significant digits (leading zeros and an exponent aside).
+for (const n of shown.text.match(/\d+(?:\.\d+)?(?:e[-+]?\d+)?/gi) || []) {
+  const digits = n.replace(/e.*$/i, '').replace('.', '').replace(/^0+/, '').replace(n.includes('.') ? /$^/ : /0+$/, '');
+  check(digits.length <= 6, `printed number ${n} has ${digits.length} significant digits`);
+}
+for (const entry of shown.legends) {
+  check(!entry.includes('--'), `legend entry '${entry}' shows '--'`);
+  check(!/\((min|max|lower|upper)\)/.test(entry), `legend lists the envelope edge '${entry}'`);
+}
 
 if (failures.length) {
   for (const f of failures) console.error(`report_browser ${caseName}: FAIL ${f}`);

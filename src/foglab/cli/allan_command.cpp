@@ -57,7 +57,7 @@ Command register_allan(CLI::App& root) {
       ->type_name("GRID");
   app->add_flag("--modified", o->run.modified, "also the modified Allan deviation (mdev_* fields)");
   // Up to 1 - 1e-6: kAllanConfidenceRange.
-  app->add_option("--confidence", o->run.confidence, "two-sided confidence of the intervals (default 0.683)")
+  app->add_option("--confidence", o->run.confidence, "two-sided confidence of the intervals")
       ->type_name("P")
       ->check(number_in(kAllanConfidenceRange));
   add_output_options(*app, o->common);

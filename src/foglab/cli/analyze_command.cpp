@@ -63,7 +63,7 @@ Command register_analyze(CLI::App& root) {
       ->check(whole_number_in(1, kMaxAnalyzeBlock));
   // Blocks within z standard errors count as flat. Beyond 10 se a Gaussian block is never rejected (p < 1e-23)
   // while the sweep's slope merges into the plateau: a larger z only hides the band (and 1e308 overflowed).
-  app->add_option("--z", o->run.z, "flatness criterion in standard errors, (0, 10] (default 4)")
+  app->add_option("--z", o->run.z, "flatness criterion in standard errors, (0, 10]")
       ->type_name("Z")
       ->check(number_in(kAnalyzeZRange));
   add_output_options(*app, o->common);

@@ -9,6 +9,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/help_text.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/board_config.hpp"
 #include "foglab/config/derived.hpp"
@@ -63,8 +64,9 @@ Command register_board(CLI::App& root) {
   app->add_option("--levels", o->run.levels, "open loop: DAC levels per axis")
       ->type_name("L")
       ->check(whole_number<int>());
-  app->add_option("--level-time", o->run.level_time_s, "open loop: gyro time per level, s (0: from the noise)")
-      ->type_name("T");
+  app->add_option("--level-time", o->run.level_time_s, duration_help("open loop: gyro time per level (0: from the noise)"))
+      ->type_name("T")
+      ->check(duration_in_seconds());
   add_sweep_options(*app, o->run.sweep, "each sweep");
   return {app, [o] { return run_board_cli(*o); }};
 }

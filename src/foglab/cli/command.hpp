@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -24,5 +25,10 @@ Command register_analyze(CLI::App& root);
 Command register_board(CLI::App& root);
 Command register_suppression(CLI::App& root);
 Command register_plan(CLI::App& root);
+Command register_init(CLI::App& root);
+Command register_completion(CLI::App& root);
+
+// The bash completion script of `root`'s commands and options (completion_command.cpp).
+std::string bash_completion(const CLI::App& root);
 
 }  // namespace foglab::cli

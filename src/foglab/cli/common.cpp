@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "foglab/cli/help_text.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/config/load_config.hpp"
 #include "foglab/core/error.hpp"
@@ -48,9 +49,14 @@ GyroConfig load_gyro(const CommonOptions& o) {
 }
 
 void add_sweep_options(CLI::App& app, SweepCliOptions& o, const std::string& what) {
-  app.add_option("--from", o.from, "injected rate at the start of " + what + " (deg/h unless suffixed)");
-  app.add_option("--to", o.to, "injected rate at the end of " + what);
-  app.add_option("--sweep-rate", o.sweep_rate, "sweep rate, (deg/h)/s");
+  app.add_option("--from", o.from,
+                 rate_help("injected rate at the start of " + what + "; default: the expected band less 2.5 half widths"))
+      ->type_name("R1");
+  app.add_option("--to", o.to, rate_help("injected rate at the end of " + what + "; default: the band plus 2.5 half widths"))
+      ->type_name("R2");
+  app.add_option("--sweep-rate", o.sweep_rate,
+                 rate_help("sweep rate, per second; default: --from to --to in 2400 s", "(deg/h)/s"))
+      ->type_name("S");
 }
 
 void print_json(const nlohmann::ordered_json& object) {

@@ -9,6 +9,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/help_text.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
 #include "foglab/config/derived.hpp"
@@ -43,7 +44,10 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
     return 0;
   }
   if (o.arguments.strategy == "adaptive") {
+    const std::unique_ptr<Progress> progress = make_command_progress("deadband", 0.0, "gyro s", o.common, o.report);
+    if (progress) opt.progress = [&progress](double done_s, double total_s) { progress->update(done_s, total_s); };
     const AdaptiveSearchResult a = run_adaptive_search(config, opt);
+    if (progress) progress->finish();
     const nlohmann::ordered_json j = to_json(a);
     write_adaptive_search_report(o.report.path, config, a, j);
     print_result(o.common, j, deadband_strategy_title(config, "adaptive"), a);
@@ -73,16 +77,19 @@ Command register_deadband(CLI::App& root) {
   add_report_options(*app, o->report);
   app->add_option("--method", o->arguments.method, "injected | turntable")->check(CLI::IsMember({"injected", "turntable"}));
   add_sweep_options(*app, o->arguments.sweep, "the sweep");
-  app->add_option("--true-rate", o->arguments.true_rate, "true applied rotation during the self-test (deg/h unless suffixed)");
-  // A rate table turns at most ~100 deg/s while still resolving the earth rate's sine; the span is at most a turn;
-  // a tilt beyond +-90 deg turns the axis over. --span 0: from the expected band (with_defaults).
-  app->add_option("--table-rate", o->arguments.table_rate_deg_per_s, "turntable rate, deg/s")
-      ->check(number_in(kTableRateRange));
-  app->add_option("--span", o->arguments.span_deg, "turntable sweep through east, deg (0: from the expected band)")
-      ->check(number_in(kSpanRange));
-  app->add_option("--tilt", o->arguments.tilt_deg, "tilt of the input axis, deg")
-      ->check(number_in(kTiltRange));
-  app->add_option("--block", o->arguments.block, "analysis block length (s unless suffixed)");
+  app->add_option("--true-rate", o->arguments.true_rate, rate_help("true applied rotation during the self-test"))
+      ->type_name("R");
+  // The turntable's options take their units (procedures/deadband_arguments.hpp checks their ranges); the method
+  // that does not use them refuses them.
+  app->add_option("--table-rate", o->arguments.table_rate,
+                  rate_help("turntable rate; default 0.001 deg/s", "deg/s"))
+      ->type_name("W");
+  app->add_option("--span", o->arguments.span,
+                  angle_help("turntable sweep through east; default from the expected band"))
+      ->type_name("A");
+  app->add_option("--tilt", o->arguments.tilt, angle_help("tilt of the input axis; default 0"))->type_name("B");
+  app->add_option("--block", o->arguments.block, duration_help("analysis block length; default the longer of one output period and 1/3000 of the sweep"))
+      ->type_name("T");
   app->add_option("--out", o->arguments.out, "write the output trace (.csv or .npy)")->check(trace_file_name());
   app->add_flag("!--no-points", o->points, "leave the per-block data out of the JSON");
   app->add_option("--engine", o->arguments.engine, "phase | sample (default: sample for --strategy firmware, else phase)")

@@ -29,6 +29,13 @@ CLI::Validator whole_number() {
 // NumberRange: core/number_range.hpp (the library checks the same ranges with the same words).
 CLI::Validator number_in(NumberRange range);
 
+// A duration ("90", "1.5min", "20ms") or an angle ("0.5", "30deg", "2mrad") rewritten to its number in the unit
+// the option's variable holds (seconds; degrees or radians), for options bound to a double: the parser's message
+// names the option ("--level-time: unknown duration unit 'x' (s, ms, min, h)").
+CLI::Validator duration_in_seconds();
+enum class AngleUnit { kDegree, kRadian };
+CLI::Validator angle_in(AngleUnit unit);
+
 CLI::Validator non_empty_file_name();
 CLI::Validator trace_file_name();
 

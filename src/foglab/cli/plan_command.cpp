@@ -17,7 +17,7 @@ Command register_plan(CLI::App& root) {
   auto precision = std::make_shared<std::string>("2%");
   CLI::App* app = root.add_subcommand("plan", "what each dead-band method needs on this gyro, before it runs");
   add_gyro_options(*app, *common);
-  app->add_option("--precision", *precision, "of the half width: 2% or 0.02 (default 2%)")->type_name("P");
+  app->add_option("--precision", *precision, "of the half width: 2% or 0.02")->type_name("P");
   return {app, [common, precision] {
             const GyroConfig config = load_gyro(*common);
             const DeadbandPlan plan = plan_deadband(config, parse_precision(*precision));

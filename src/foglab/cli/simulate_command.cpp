@@ -6,6 +6,7 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/help_text.hpp"
 #include "foglab/cli/option_checks.hpp"
 #include "foglab/cli/report_options.hpp"
 #include "foglab/config/derived.hpp"
@@ -62,8 +63,8 @@ Command register_simulate(CLI::App& root) {
   CLI::App* app = root.add_subcommand("simulate", "constant-rate closed-loop run");
   add_gyro_options(*app, o->common);
   add_report_options(*app, o->report);
-  app->add_option("--rate", o->run.rate, "applied rate (deg/h unless suffixed: deg/s, rad/s, lsb)")->type_name("R");
-  app->add_option("--duration", o->run.duration, "run length (s unless suffixed: ms, min, h)")->type_name("T");
+  app->add_option("--rate", o->run.rate, rate_help("applied rate, added to the earth rate about the axis"))->type_name("R");
+  app->add_option("--duration", o->run.duration, duration_help("run length"))->type_name("T");
   app->add_option("--engine", o->run.engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
   app->add_option("--out", o->run.out, "write the output trace (.csv or .npy)")
       ->type_name("FILE")

@@ -12,6 +12,8 @@
 
 #include "foglab/cli/command.hpp"
 #include "foglab/cli/common.hpp"
+#include "foglab/cli/help_text.hpp"
+#include "foglab/cli/option_checks.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/suppression_comparison.hpp"
@@ -51,14 +53,18 @@ Command register_suppression(CLI::App& root) {
                   "comma-separated: none, random-walk-modulation, phase-jumps, zero-mean-2pi, random-dither, "
                   "periodic-dither (default: all the engine runs)")
       ->each([o](const std::string&) { o->arguments.methods_given = true; });
-  app->add_option("--jump-interval", o->arguments.jump_interval, "phase jumps: T_j (s unless suffixed; default [suppression])");
-  app->add_option("--dither-amplitude", o->arguments.dither_amplitude_rad, "dither: A, rad per transit time");
+  app->add_option("--jump-interval", o->arguments.jump_interval, duration_help("phase jumps: T_j; default [suppression]"))
+      ->type_name("T");
+  app->add_option("--dither-amplitude", o->arguments.dither_amplitude_rad, "dither: A per transit time (rad unless suffixed: rad, mrad, deg)")
+      ->type_name("A")
+      ->check(angle_in(AngleUnit::kRadian));
   app->add_option("--dither-frequency", o->arguments.dither_frequency_hz, "periodic dither: f, Hz");
   app->add_option("--engine", o->arguments.engine, "phase | sample")->check(CLI::IsMember({"phase", "sample"}));
-  app->add_option("--settle", o->arguments.settle, "settling time per level (default 5 tau/k)");
-  app->add_option("--dwell", o->arguments.dwell, "averaging time per level (default 5 tau/k)");
+  app->add_option("--settle", o->arguments.settle, duration_help("settling time per level; default 5 tau/k"))->type_name("T");
+  app->add_option("--dwell", o->arguments.dwell, duration_help("averaging time per level; default 5 tau/k"))->type_name("T");
   app->add_option("--noise-duration", o->arguments.noise_duration,
-                  "output record at the largest in-band level for ADEV(1 s) (default 100 s)");
+                  duration_help("output record at the largest in-band level for ADEV(1 s); default 100 s"))
+      ->type_name("T");
   add_allow_long_option(*app, o->allow_long);
   return {app, [o] { return run_suppression_cli(*o); }};
 }

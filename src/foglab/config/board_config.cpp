@@ -8,6 +8,7 @@
 
 #include "foglab/config/crosstalk_table_csv.hpp"
 #include "foglab/config/load_config.hpp"
+#include "foglab/core/did_you_mean.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/input_file.hpp"
 
@@ -98,7 +99,8 @@ void read_pair_tables(const toml::node& node, const std::string& file, const std
     for (const auto& [key, value] : t) {
       const std::string k(key.str());
       if (k != "axis" && k != "dac" && k != "table") {
-        throw InputError(located_message(file, line_of(value), "crosstalk.pair." + k, "unknown key"));
+        throw InputError(located_message(file, line_of(value), "crosstalk.pair." + k,
+                                         "unknown key" + did_you_mean(k, {"axis", "dac", "table"})));
       }
     }
     auto axis_index = [&](const char* key) {
@@ -177,7 +179,8 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
     if (k != "name" && k != "axes" && k != "crosstalk") {
-      throw InputError(located_message(file, line_of(node), k, "unknown section or key"));
+      throw InputError(located_message(file, line_of(node), k,
+                                       "unknown section or key" + did_you_mean(k, {"name", "axes", "crosstalk"})));
     }
   }
   if (const toml::node* name = root.get("name")) {
@@ -196,7 +199,8 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
   for (const auto& [key, node] : *xt) {
     const std::string k(key.str());
     if (k != "matrix_k" && k != "source" && k != "pair") {
-      throw InputError(located_message(file, line_of(node), "crosstalk." + k, "unknown key"));
+      throw InputError(located_message(file, line_of(node), "crosstalk." + k,
+                                       "unknown key" + did_you_mean(k, {"matrix_k", "source", "pair"})));
     }
   }
   const toml::node* mk = xt->get("matrix_k");

@@ -14,13 +14,7 @@ struct TomlWriter {
   std::string* out;
   template <class T>
   void operator()(std::string_view key, T& value, const FieldInfo&) {
-    std::string v;
-    if constexpr (std::is_same_v<T, bool>) v = value ? "true" : "false";
-    else if constexpr (std::is_same_v<T, std::string>) v = toml_quoted(value);
-    else if constexpr (std::is_enum_v<T>) v = toml_quoted(enum_to_name(value));
-    else if constexpr (std::is_integral_v<T>) v = fmt::format("{}", value);
-    else v = toml_float(value);
-    *out += fmt::format("{} = {}\n", key, v);
+    *out += fmt::format("{} = {}\n", key, toml_value(value));
   }
 };
 

@@ -6,6 +6,9 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
+
+#include <fmt/format.h>
 
 #include "foglab/config/gyro_config.hpp"
 
@@ -18,5 +21,15 @@ std::string toml_quoted(std::string_view text);
 
 // A double as a TOML float that reads back bit for bit (always with a '.' or an exponent).
 std::string toml_float(double x);
+
+// A field's value as TOML: bools, quoted strings, enums by name, integers, floats (toml_float).
+template <class T>
+std::string toml_value(const T& value) {
+  if constexpr (std::is_same_v<T, bool>) return value ? "true" : "false";
+  else if constexpr (std::is_same_v<T, std::string>) return toml_quoted(value);
+  else if constexpr (std::is_enum_v<T>) return toml_quoted(enum_to_name(value));
+  else if constexpr (std::is_integral_v<T>) return fmt::format("{}", value);
+  else return toml_float(value);
+}
 
 }  // namespace foglab

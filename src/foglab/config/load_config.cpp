@@ -1,14 +1,16 @@
 #include "foglab/config/load_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <sstream>
 #include <type_traits>
+#include <vector>
 
 #include <toml++/toml.h>
 
 #include "foglab/core/constants.hpp"
+#include "foglab/core/did_you_mean.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/core/input_file.hpp"
 #include "foglab/core/safe_text.hpp"
@@ -33,7 +35,6 @@ class TomlLoader {
 
   template <class T>
   void operator()(std::string_view key, T& value, const FieldInfo& info) {
-    seen_.insert(std::string(key));
     const toml::node* node = table_ ? table_->get(key) : nullptr;
     const std::string qkey = std::string(section_) + "." + std::string(key);
     if (node == nullptr) {
@@ -83,16 +84,6 @@ class TomlLoader {
     }
   }
 
-  void reject_unknown_keys() const {
-    if (!table_) return;
-    for (const auto& [key, node] : *table_) {
-      if (!seen_.contains(std::string(key.str()))) {
-        throw InputError(located_message(file_, static_cast<long>(node.source().begin.line),
-                                         std::string(section_) + "." + std::string(key.str()), "unknown key"));
-      }
-    }
-  }
-
  private:
   template <class Fail>
   static void check_range(double x, const FieldInfo& info, Fail&& fail) {
@@ -109,13 +100,58 @@ class TomlLoader {
   const std::string& file_;
   long section_line_;
   const std::string& base_dir_;
-  std::set<std::string> seen_;
 };
 
+// The key names a section's visitor knows, in visiting order.
+template <class S>
+std::vector<std::string> field_names(S section) {
+  std::vector<std::string> names;
+  auto name = [&](std::string_view key, auto&, const FieldInfo&) { names.emplace_back(key); };
+  section.visit(name);
+  return names;
+}
+
+// Every unknown section and key, before any value is read: a misspelt required key ("coil_lenght_m") is reported as
+// the unknown key it is, with the name it was meant to be, not as the required key that is then missing.
+void reject_unknown_names(const toml::table& root, const std::string& file) {
+  std::vector<std::string> sections{"name"};
+  GyroConfig defaults;
+  defaults.for_each_section([&](auto& section) {
+    using S = std::remove_reference_t<decltype(section)>;
+    sections.emplace_back(S::kSection);
+    const toml::node* node = root.get(S::kSection);
+    const toml::table* table = node ? node->as_table() : nullptr;
+    if (table == nullptr) return;
+    const std::vector<std::string> keys = field_names(section);
+    for (const auto& [key, value] : *table) {
+      if (std::find(keys.begin(), keys.end(), key.str()) != keys.end()) continue;
+      throw InputError(located_message(file, static_cast<long>(value.source().begin.line),
+                                       std::string(S::kSection) + "." + std::string(key.str()),
+                                       "unknown key" + did_you_mean(key.str(), keys)));
+    }
+  });
+  for (const auto& [key, node] : root) {
+    if (std::find(sections.begin(), sections.end(), key.str()) != sections.end()) continue;
+    // A section key written at the top level ("k = 1.6e-7" before any [section]) names its section.
+    std::string hint = did_you_mean(key.str(), sections);
+    if (hint.empty()) {
+      defaults.for_each_section([&](auto& section) {
+        using S = std::remove_reference_t<decltype(section)>;
+        const std::vector<std::string> keys = field_names(section);
+        if (hint.empty() && std::find(keys.begin(), keys.end(), key.str()) != keys.end()) {
+          hint = " (a key of [" + std::string(S::kSection) + "])";
+        }
+      });
+    }
+    throw InputError(located_message(file, static_cast<long>(node.source().begin.line), std::string(key.str()),
+                                     "unknown section or key" + hint));
+  }
+}
+
 GyroConfig from_table(const toml::table& root, const std::string& file, const std::string& base_dir) {
+  reject_unknown_names(root, file);
   GyroConfig config;
   config.source_file = file;
-  std::set<std::string> known{"name"};
 
   if (const toml::node* name = root.get("name")) {
     if (!name->is_string()) {
@@ -128,7 +164,6 @@ GyroConfig from_table(const toml::table& root, const std::string& file, const st
   config.for_each_section([&](auto& section) {
     using S = std::remove_reference_t<decltype(section)>;
     const std::string sname(S::kSection);
-    known.insert(sname);
     const toml::node* node = root.get(sname);
     const toml::table* table = nullptr;
     long line = 0;
@@ -139,7 +174,6 @@ GyroConfig from_table(const toml::table& root, const std::string& file, const st
     }
     TomlLoader loader(table, S::kSection, file, line, base_dir);
     section.visit(loader);
-    loader.reject_unknown_keys();
     if (table != nullptr) {
       config.source_lines[sname] = line;
       for (const auto& [key, value] : *table) {
@@ -147,13 +181,6 @@ GyroConfig from_table(const toml::table& root, const std::string& file, const st
       }
     }
   });
-
-  for (const auto& [key, node] : root) {
-    if (!known.contains(std::string(key.str()))) {
-      throw InputError(located_message(file, static_cast<long>(node.source().begin.line), std::string(key.str()),
-                                       "unknown section or key"));
-    }
-  }
 
   if (config.crosstalk.model == CrosstalkModel::kTable) {
     long line = 0;

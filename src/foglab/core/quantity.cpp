@@ -24,6 +24,12 @@ std::pair<double, std::string_view> split_number(std::string_view text, const st
   }
   if (!std::isfinite(value)) throw InputError(what + ": '" + std::string(text) + "' is not finite");
   std::string_view suffix(ptr, static_cast<std::size_t>(end - ptr));
+  // "0,05": a European decimal comma reads as the number 0 and a unit ",05"; say what was meant.
+  if (suffix.size() > 1 && suffix.front() == ',' && suffix[1] >= '0' && suffix[1] <= '9') {
+    std::string dotted(text);
+    dotted[static_cast<std::size_t>(ptr - begin)] = '.';
+    throw InputError(what + ": '" + std::string(text) + "': the decimal separator is '.' ('" + dotted + "')");
+  }
   while (!suffix.empty() && suffix.front() == ' ') suffix.remove_prefix(1);
   return {value, suffix};
 }
@@ -50,7 +56,7 @@ std::string_view rate_unit_name(RateUnit unit) {
 
 RateUnit parse_rate_unit(std::string_view text, const std::string& what) {
   if (auto u = rate_unit_from_name(text)) return *u;
-  throw InputError(what + ": unknown rate unit '" + std::string(text) + "' (deg/h, deg/s, rad/s, lsb)");
+  throw InputError(what + ": unknown rate unit '" + std::string(text) + "' (" + std::string(kRateUnitSpellings) + ")");
 }
 
 double RateQuantity::to_rad_per_s(double lsb_rate_rad_per_s) const {
@@ -63,11 +69,21 @@ double RateQuantity::to_rad_per_s(double lsb_rate_rad_per_s) const {
   return value;
 }
 
-RateQuantity parse_rate(std::string_view text, const std::string& what) {
+RateQuantity parse_rate(std::string_view text, const std::string& what, RateUnit bare_unit) {
   auto [value, suffix] = split_number(text, what);
-  if (suffix.empty()) return {value, RateUnit::kDegPerHour};
+  if (suffix.empty()) return {value, bare_unit};
   if (auto u = rate_unit_from_name(suffix)) return {value, *u};
-  throw InputError(what + ": unknown rate unit '" + std::string(suffix) + "' (deg/h, deg/s, rad/s, lsb)");
+  throw InputError(what + ": unknown rate unit '" + std::string(suffix) + "' (" + std::string(kRateUnitSpellings) +
+                   ")");
+}
+
+double parse_angle_deg(std::string_view text, const std::string& what) {
+  auto [value, suffix] = split_number(text, what);
+  if (suffix.empty() || suffix == "deg") return value;
+  if (suffix == "rad") return value * kDegPerRad;
+  if (suffix == "mrad") return value * 1e-3 * kDegPerRad;
+  throw InputError(what + ": unknown angle unit '" + std::string(suffix) + "' (" + std::string(kAngleUnitSpellings) +
+                   ")");
 }
 
 double parse_duration_s(std::string_view text, const std::string& what) {
@@ -77,7 +93,7 @@ double parse_duration_s(std::string_view text, const std::string& what) {
   else if (suffix == "ms") scale = 1e-3;
   else if (suffix == "min") scale = 60.0;
   else if (suffix == "h") scale = 3600.0;
-  else throw InputError(what + ": unknown duration unit '" + std::string(suffix) + "' (s, ms, min, h)");
+  else throw InputError(what + ": unknown duration unit '" + std::string(suffix) + "' (" + std::string(kDurationUnitSpellings) + ")");
   // A finite number times 60 or 3600 can overflow ("1e308h"): the result must be finite too.
   const double seconds = value * scale;
   if (!std::isfinite(seconds)) throw InputError(what + ": '" + std::string(text) + "' is too long to be a duration");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <utility>
 #include <memory>
 #include <type_traits>
@@ -10,6 +11,7 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/loop/sample_engine.hpp"
 #include "foglab/stimulus/held_rate.hpp"
 
@@ -17,13 +19,25 @@ namespace foglab {
 namespace {
 
 // Either engine: the injector's level drives the adder of the phase engine or the sample engine alike.
+// The gyro time procedures/deadband_plan.hpp expects of the search (0 when the gyro has no closed-form band).
+double expected_search_time_s(const GyroConfig& c) {
+  if (!band_model(c)) return 0.0;
+  try {
+    return plan_deadband(c, kDefaultPlanPrecision).methods[static_cast<std::size_t>(PlanMethod::kAdaptive)].gyro_time_s;
+  } catch (const InputError&) {
+    return 0.0;  // a band the plan cannot serve: the progress line's total grows with the search
+  }
+}
+
 template <class Engine>
 class Search {
  public:
   Search(const GyroConfig& c, const DeadbandOptions& o)
       : level_(std::make_shared<double>(0.0)),
         offset_(o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(derive(c).earth_rate_input_deg_per_h)),
-        engine_(c, std::make_shared<ConstantRate>(o.true_rate_rad_per_s), options()) {}
+        engine_(c, std::make_shared<ConstantRate>(o.true_rate_rad_per_s), options()),
+        progress_(o.progress),
+        expected_s_(expected_search_time_s(c)) {}
 
   // Holds the input at `input` for up to `duration` s; stops early at a reset when `stop_at_reset`.
   Dwell dwell(double input, double duration, bool stop_at_reset, const char* purpose) {
@@ -36,6 +50,8 @@ class Search {
       throw InputError("adaptive search: more than 1e7 s of gyro time without bracketing the edges");
     }
     for (std::int64_t i = 0; i < n; ++i) {
+      // Progress every 256 outputs against the plan's estimate, stretched once the search runs past it.
+      if (progress_ && (i & 255) == 0) progress_(engine_.time_s(), std::max(expected_s_, 1.25 * engine_.time_s()));
       last_ = engine_.next_output();
       tail_[tail_count_++ % kTail] = last_.rate_rad_per_s;
       d.duration_s += period;
@@ -127,6 +143,8 @@ class Search {
   std::shared_ptr<double> level_;
   double offset_;
   Engine engine_;
+  std::function<void(double, double)> progress_;
+  double expected_s_;
   OutputSample last_;
   std::array<double, kTail> tail_{};
   int tail_count_ = 0;

@@ -40,7 +40,12 @@ AllanLogResult analyze_allan_log(const LogOptions& o, const AllanOptions& opt,
     rows_read += static_cast<double>(rows);
     if (progress && hint > 0.0) progress(rows_read, hint);
     if (check) {
-      for (std::size_t r = 0; r < rows; ++r) check->add(block[r * width + width - 1], log.reader->line_of(r));
+      try {
+        for (std::size_t r = 0; r < rows; ++r) check->add(block[r * width + width - 1], log.reader->line_of(r));
+      } catch (const InputError& e) {
+        if (log.assumed.empty()) throw;
+        throw InputError(std::string(e.what()) + " (column 0 taken as time: give --rate-col and --rate-hz if it is not)");
+      }
     }
     if (log.to_deg_per_h != 1.0) {
       for (std::size_t r = 0; r < rows; ++r) {
@@ -63,9 +68,10 @@ AllanLogResult analyze_allan_log(const LogOptions& o, const AllanOptions& opt,
   for (std::size_t c = 0; c < nrates; ++c) {
     r.axes.push_back(analyze_allan_axis(o.path, log.reader->columns()[log.rate_columns[c]], angles[c], tau0, opt));
   }
+  if (!log.assumed.empty()) r.warnings.push_back(log.assumed);
   if (report) {
     r.timestamps = *report;
-    r.warnings = timestamp_warnings(*report, log.nominal_interval_s);
+    for (std::string& w : timestamp_warnings(*report, log.nominal_interval_s)) r.warnings.push_back(std::move(w));
   }
   r.tau0_source = log.nominal_interval_s > 0.0 ? "--rate-hz" : "time column (mean interval)";
   return r;

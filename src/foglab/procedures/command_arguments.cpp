@@ -37,6 +37,8 @@ InjectOptions inject_options_from(const InjectArguments& o, const GyroConfig& co
   opt.taus = o.taus;
   opt.out_path = o.out;
   opt.rate_label = o.rate;
+  opt.accumulator_start = parse_enum<AccumulatorStart>(o.accumulator_start, "--accumulator-start");
+  opt.force = o.force;
   return opt;
 }
 

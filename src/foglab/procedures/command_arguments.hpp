@@ -43,13 +43,15 @@ struct CharacterizeRun {
 };
 CharacterizeRun characterize_run_from(const CharacterizeArguments& arguments);
 
-// `inject`: the rate, the number of transit times, the format ("" : from out's extension, else csv; as
+// `inject`: the rate, the number of transit times, the accumulator's start, --force, the format ("" : from out's extension, else csv; as
 // inject_format_for decides) and the file ("" : the text goes to InjectOptions::text, set by the caller).
 struct InjectArguments {
   std::string rate;
   std::int64_t taus = 0;
   std::string format;
   std::string out;
+  std::string accumulator_start = "zero";  // zero | half
+  bool force = false;                      // more than kInjectTausWithoutForce taus
 };
 InjectOptions inject_options_from(const InjectArguments& arguments, const GyroConfig& config);
 

@@ -18,13 +18,17 @@ inline constexpr NumberRange kTableRateRange{.min = 0.0, .max = 100.0, .min_open
 inline constexpr NumberRange kSpanRange{.min = 0.0, .max = 360.0, .unit = "deg"};
 inline constexpr NumberRange kTiltRange{.min = -90.0, .max = 90.0, .unit = "deg"};
 
+// The options are text with their units ("" = not given: the default); an option the chosen method or strategy does
+// not use is an error naming it, never silently ignored: --from/--to/--sweep-rate belong to the injected method,
+// --table-rate/--span/--tilt to the turntable; the adaptive and firmware strategies take no --sweep-rate, --block or
+// --out.
 struct DeadbandArguments {
   std::string method = "injected";  // injected | turntable
   SweepArguments sweep;
   std::string true_rate = "0";      // deg/h unless suffixed
-  double table_rate_deg_per_s = 0.001;
-  double span_deg = 0.0;            // 0: from the expected band
-  double tilt_deg = 0.0;
+  std::string table_rate;           // deg/s unless suffixed; "": DeadbandOptions' 0.001 deg/s
+  std::string span;                 // deg unless suffixed; "" or 0: from the expected band
+  std::string tilt;                 // deg unless suffixed; "": 0
   std::string block;                // analysis block length, s unless suffixed ("" = automatic)
   std::string out;                  // the output trace (.csv or .npy)
   std::string strategy = "linear";  // linear | adaptive | firmware

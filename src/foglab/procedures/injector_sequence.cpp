@@ -1,5 +1,6 @@
 #include "foglab/procedures/injector_sequence.hpp"
 
+#include <bit>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -10,8 +11,10 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/core/quantity.hpp"
 #include "foglab/io/atomic_file.hpp"
 #include "foglab/io/trace_writer.hpp"
+#include "foglab/procedures/inject_formats.hpp"
 #include "foglab/stimulus/sigma_delta_injector.hpp"
 
 namespace foglab {
@@ -23,8 +26,32 @@ std::optional<InjectFormat> format_of_extension(const std::string& path) {
   if (ext == ".csv") return InjectFormat::kCsv;
   if (ext == ".npy") return InjectFormat::kNpy;
   if (ext == ".c" || ext == ".h") return InjectFormat::kC;
-  if (ext == ".hex" || ext == ".mem") return InjectFormat::kHex;
+  if (ext == ".hex") return InjectFormat::kHex;
+  if (ext == ".mem") return InjectFormat::kMem;
+  if (ext == ".vhd" || ext == ".vhdl") return InjectFormat::kVhdl;
+  if (ext == ".sv" || ext == ".svh") return InjectFormat::kSv;
   return std::nullopt;
+}
+
+// The exact period of the step sequence of a rate word: 2^F / 2^ctz(fraction), 1 when the fraction is 0.
+std::int64_t sequence_period_taus(std::int64_t rate_word) {
+  const auto fraction = static_cast<std::uint64_t>(rate_word) & static_cast<std::uint64_t>(SigmaDeltaInjector::kOne - 1);
+  if (fraction == 0) return 1;
+  return std::int64_t{1} << (SigmaDeltaInjector::kFractionBits - std::countr_zero(fraction));
+}
+
+void check_inject_options(const InjectOptions& o, double lsb_per_tau, double half_range, const std::string& label) {
+  if (!(std::abs(lsb_per_tau) < half_range)) {
+    throw InputError(fmt::format("--rate: {} is {:.6g} LSB per tau, beyond the DAC's +-{:.0f}", label, lsb_per_tau,
+                                 half_range));
+  }
+  // 1e8 transit times (~18 min of a 10 us gyro, ~2 GB of csv) bound the file an FPGA test bench would load.
+  if (o.taus < 1 || o.taus > kMaxInjectTaus) throw InputError("--taus: must lie in [1, 1e8]");
+  if (o.taus > kInjectTausWithoutForce && !o.force) {
+    throw InputError(fmt::format("--taus: {} taus make a file of about {:.0f} MB; --force writes it (up to 1e8)",
+                                 o.taus, static_cast<double>(o.taus) * 2e-5));
+  }
+  if (o.format == InjectFormat::kNpy && o.out_path.empty()) throw InputError("--format npy: needs --out FILE.npy");
 }
 
 }  // namespace
@@ -46,21 +73,21 @@ InjectResult run_inject(const GyroConfig& config, const InjectOptions& o) {
   const DerivedQuantities d = derive(config);
   const double lsb_per_tau = o.rate_rad_per_s / d.lsb_rate_rad_per_s;
   const double half_range = std::ldexp(1.0, config.loop.ramp_bits - 1);
-  const std::string label =
-      o.rate_label.empty() ? fmt::format("{:.9g}deg/h", rad_per_s_to_deg_per_h(o.rate_rad_per_s)) : o.rate_label;
-  if (!(std::abs(lsb_per_tau) < half_range)) {
-    throw InputError(fmt::format("--rate: {} is {:.6g} LSB per tau, beyond the DAC's +-{:.0f}", label, lsb_per_tau,
-                                 half_range));
-  }
-  // 1e8 transit times (~18 min of a 10 us gyro, ~2 GB of csv) bound the file an FPGA test bench would load.
-  if (o.taus < 1 || o.taus > 100'000'000) throw InputError("--taus: must lie in [1, 1e8]");
-  if (o.format == InjectFormat::kNpy && o.out_path.empty()) throw InputError("--format npy: needs --out FILE.npy");
+  // The request as typed, with its unit: a bare number is deg/h.
+  double typed = 0.0;
+  const std::string label = o.rate_label.empty() ? fmt::format("{:.9g} deg/h", rad_per_s_to_deg_per_h(o.rate_rad_per_s))
+                            : parse_decimal(o.rate_label, typed) ? o.rate_label + " deg/h"
+                                                                 : o.rate_label;
+  check_inject_options(o, lsb_per_tau, half_range, label);
   InjectResult r;
   r.rate_word = injector_rate_word(lsb_per_tau);
   SigmaDeltaInjector injector(r.rate_word);
+  if (o.accumulator_start == AccumulatorStart::kHalf) injector.preload(SigmaDeltaInjector::kOne / 2);
   InjectorDac dac(config.loop.ramp_bits);
   r.q = r.rate_word >> SigmaDeltaInjector::kFractionBits;
-  const int hex_digits = (config.loop.ramp_bits + 3) / 4;
+  r.period_taus = sequence_period_taus(r.rate_word);
+  const InjectSequenceInfo info{config.name, label,     lsb_per_tau,           r.rate_word, o.taus, r.period_taus,
+                                config.loop.ramp_bits, std::string(enum_to_name(o.accumulator_start))};
 
   // The text streams out in pieces of about 1 MiB (1e8 taus of csv are ~2 GB): to the atomic file or the sink.
   std::unique_ptr<AtomicFile> file;
@@ -70,39 +97,27 @@ InjectResult run_inject(const GyroConfig& config, const InjectOptions& o) {
   } else if (!o.out_path.empty()) {
     file = std::make_unique<AtomicFile>(o.out_path);
   }
-  std::string body;
+  std::string body = inject_header(o.format, info);
   auto flush = [&] {
     if (file) file->write(body);
     else if (o.text) o.text(body);
     body.clear();
   };
   std::int64_t sum = 0;
-  if (o.format == InjectFormat::kC) {
-    body += fmt::format(
-        "/* foglab inject: {} at {} ({:.9g} LSB per tau), {} taus. Generated; do not edit. */\n"
-        "#include <stdint.h>\n#define FOGLAB_INJECT_RATE_WORD INT64_C({})  /* LSB per tau, {} fraction bits */\n"
-        "#define FOGLAB_INJECT_TAUS {}\nstatic const int32_t foglab_inject_steps_lsb[FOGLAB_INJECT_TAUS] = {{\n",
-        config.name, label, lsb_per_tau, o.taus, r.rate_word, SigmaDeltaInjector::kFractionBits, o.taus);
-  } else if (o.format == InjectFormat::kCsv) {
-    body += "tau,step_lsb,dac_code\n";
-  }
   for (std::int64_t i = 0; i < o.taus; ++i) {
     const std::int64_t step = injector.step();
     const std::uint64_t code = dac.step(step);
     r.m += (step == r.q + 1);
     sum += step;
-    switch (o.format) {
-      case InjectFormat::kNpy: {
-        const double row[] = {static_cast<double>(i), static_cast<double>(step), static_cast<double>(code)};
-        npy->write_row(row);
-        continue;
-      }
-      case InjectFormat::kCsv: body += fmt::format("{},{},{}\n", i, step, code); break;
-      case InjectFormat::kHex: body += fmt::format("{:0{}x}\n", code, hex_digits); break;
-      case InjectFormat::kC: body += fmt::format("{}{}", step, i + 1 < o.taus ? ((i + 1) % 32 ? "," : ",\n") : "\n};\n");
+    if (npy) {
+      const double row[] = {static_cast<double>(i), static_cast<double>(step), static_cast<double>(code)};
+      npy->write_row(row);
+      continue;
     }
+    append_inject_row(o.format, info, i, step, code, body);
     if (body.size() >= (1u << 20)) flush();
   }
+  body += inject_footer(o.format);
   flush();
   if (file) file->commit();
   if (npy) npy->close();
@@ -112,6 +127,7 @@ InjectResult run_inject(const GyroConfig& config, const InjectOptions& o) {
   r.rate_word_fraction_bits = SigmaDeltaInjector::kFractionBits;
   r.long_run_rate_rad_per_s =
       static_cast<double>(r.rate_word) / static_cast<double>(SigmaDeltaInjector::kOne) * d.lsb_rate_rad_per_s;
+  r.accumulator_start = o.accumulator_start;
   r.format = o.format;
   r.out_path = o.out_path;
   return r;

@@ -89,6 +89,16 @@ double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path)
   return 1.0;
 }
 
+namespace {
+
+// A plain log of two unnamed columns ("0", "1") with neither --time-col, --rate-col nor --rate-hz given.
+bool headerless_time_and_rate(const LogReader& r, const LogOptions& o) {
+  return r.columns().size() == 2 && r.columns()[0] == "0" && r.columns()[1] == "1" && o.time_col.empty() &&
+         !(o.rate_hz > 0.0);
+}
+
+}  // namespace
+
 OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_several_rates) {
   OpenedLog log;
   log.to_deg_per_h = unit_to_deg_per_h(o.units, o.gyro);
@@ -117,10 +127,17 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
     log.rate_columns.push_back(*c);
   } else if (r.columns().size() == 1) {
     log.rate_columns.push_back(0);
+  } else if (headerless_time_and_rate(r, o)) {
+    // Two unnamed columns: a DAQ's time, rate. The time check refuses a column 0 that is not increasing.
+    log.time_column = 0;
+    log.rate_columns.push_back(1);
+    log.assumed = "assumed column 0 is the time in s and column 1 the rate (--time-col, --rate-col choose others)";
   } else {
     std::string known;
     for (std::size_t i = 0; i < r.columns().size(); ++i) known += (i ? ", " : "") + r.columns()[i];
-    throw InputError(o.path + ": --rate-col: which column holds the rate? (columns: " + known + ")");
+    const bool unnamed = !r.columns().empty() && r.columns()[0] == "0";
+    throw InputError(o.path + ": --rate-col: which column holds the rate? (columns: " + known + ")" +
+                     (unnamed && !log.time_column ? "; a time column: --time-col 0" : ""));
   }
   if (want_applied) {
     if (!o.applied_col.empty()) {

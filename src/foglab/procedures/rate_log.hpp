@@ -70,6 +70,8 @@ struct OpenedLog {
   std::optional<std::size_t> time_column;
   double to_deg_per_h = 1.0;         // factor from the log's unit
   double nominal_interval_s = 0.0;   // 1 / rate_hz, or 0
+  // What open_rate_log assumed for a log without names (a headerless time, rate pair), for the caller to say; "".
+  std::string assumed;
 };
 
 OpenedLog open_rate_log(const LogOptions& options, bool want_applied, bool allow_several_rates = true);

@@ -1,14 +1,18 @@
 #include "foglab/report/analysis_charts.hpp"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 namespace foglab {
 
-Chart allan_chart(const std::string& column, std::span<const AllanPoint> curve, const NoiseFit* fit,
-                  double confidence) {
-  static constexpr const char* kNames[kNoiseTerms] = {"quantization", "angle random walk", "bias instability",
-                                                      "rate random walk", "rate ramp"};
-  Chart c = make_chart("allan-" + column, "Allan deviation of '" + column + "'", "tau (s)", "Allan deviation (deg/h)");
+Chart allan_chart(const std::string& log, const std::string& column, std::span<const AllanPoint> curve,
+                  const NoiseFit* fit, double confidence) {
+  // A headerless log names its columns by index: "column 1 of daq.txt", else "'wx' of imu.jsonl".
+  const bool unnamed = !column.empty() && column.find_first_not_of("0123456789") == std::string::npos;
+  const std::string file = std::filesystem::path(log).filename().string();
+  const std::string what = unnamed ? "column " + column + " of " + file : "'" + column + "' of " + file;
+  Chart c = make_chart("allan-" + column, "Allan deviation of " + what, "tau (s)", "Allan deviation (deg/h)");
   c.log_x = true;
   c.log_y = true;
   std::vector<double> dev, lo, hi;
@@ -33,7 +37,9 @@ Chart allan_chart(const std::string& column, std::span<const AllanPoint> curve, 
       one[i] = fit->value[i];
       std::vector<double> line;
       for (double tau : c.x) line.push_back(noise_model_deviation(one, tau));
-      c.add(kNames[i], line, "dashed");
+      // The legend carries the term's value: "angle random walk 0.0050 deg/sqrt(h)".
+      const NoiseTermKey& key = kNoiseTermKeys[i];
+      c.add(fmt::format("{} {:.2g} {}", key.doc, fit->value[i] * key.scale, key.unit), line, "dashed");
     }
   }
   c.caption = fmt::format("Points: the deviation at each tau; band: its {:g} % confidence interval (chi-squared, "

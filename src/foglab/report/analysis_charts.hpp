@@ -10,14 +10,15 @@
 #include <vector>
 
 #include "foglab/analysis/allan_deviation.hpp"
+#include "foglab/analysis/allan_analysis.hpp"
 #include "foglab/analysis/noise_terms.hpp"
 #include "foglab/report/report_page.hpp"
 
 namespace foglab {
 
 // fit: nullptr when the curve had too few points to fit.
-Chart allan_chart(const std::string& column, std::span<const AllanPoint> curve, const NoiseFit* fit,
-                  double confidence);
+Chart allan_chart(const std::string& log, const std::string& column, std::span<const AllanPoint> curve,
+                  const NoiseFit* fit, double confidence);
 
 Chart error_curve_chart(std::span<const double> ramp_phase_rad, std::span<const double> error_rad,
                         const std::string& engine);

@@ -61,7 +61,7 @@ void write_allan_report(const std::string& path, const AllanLogResult& r, double
   if (path.empty()) return;
   std::vector<Chart> charts;
   for (const AllanAxisResult& a : r.axes) {
-    charts.push_back(allan_chart(a.column, a.adev, a.fit ? &*a.fit : nullptr, confidence));
+    charts.push_back(allan_chart(r.log, a.column, a.adev, a.fit ? &*a.fit : nullptr, confidence));
   }
   write_command_report(path, "allan", "foglab allan: " + r.log, nullptr, j, std::move(charts));
 }

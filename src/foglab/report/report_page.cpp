@@ -1,4 +1,5 @@
 #include "foglab/report/report_page.hpp"
+#include "foglab/report/report_summary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -145,6 +146,7 @@ std::string render_report_html(const ReportPage& page) {
   data["version"] = foglab_version();
   data["config"] = page.config;
   data["result"] = page.result;
+  data["summary"] = report_summary(page.command, page.result);
   nlohmann::ordered_json charts = nlohmann::ordered_json::array();
   for (const Chart& c : page.charts) charts.push_back(chart_json(c));
   data["charts"] = charts;

@@ -1,6 +1,7 @@
 // A self-contained HTML report: one page holding uPlot's JS and CSS (embedded in the binary at build time, see
 // report_assets.hpp), the page's renderer (report_page.js) and the data as one JSON object:
-//   {"format": "foglab-report-1", "command", "title", "version", "config", "result", "charts": [...]}
+//   {"format": "foglab-report-1", "command", "title", "version", "config", "result", "summary", "charts": [...]}
+// `summary` (report_summary.hpp) names the results of the card at the top of the page, by their paths in `result`.
 // `result` is the very object the command prints with --json; the header of the page shows every scalar of it (and
 // every array of at most 64 numbers), each in an element with data-key = its path ("fit.lower_deg_per_h",
 // "tau_s[3]"), so a test can compare the page with the --json output. Charts are aligned x/y series (NaN: no point),

@@ -3,7 +3,18 @@
 // filled in uPlot's drawClear hook. window.foglabReport tells a test what was drawn, in which colours.
 (function () {
   'use strict';
-  const PALETTE = ['#1f5fbf', '#d0451b', '#2a8c3a', '#8a3ab9', '#b8860b', '#0f8b8d', '#c2185b', '#555555'];
+  // Mid-tone colours that read on a white page and on a dark one. One colour per quantity across every chart
+  // (QUANTITY, matched on the series' label): the output is always blue, the input orange, a fit green, the ramp
+  // purple; a series matching none takes the next free colour of PALETTE.
+  const PALETTE = ['#3b7dd8', '#e0662e', '#2f9e44', '#9c5fd4', '#c99a06', '#1aa3a6', '#d6336c', '#868e96'];
+  const QUANTITY = [
+    [/fit|model/i, '#2f9e44'],
+    [/output = |= input|= applied/i, '#868e96'],
+    [/output|adev|e\(r\)/i, '#3b7dd8'],
+    [/applied|input|injected|level/i, '#e0662e'],
+    [/ramp/i, '#9c5fd4'],
+    [/random walk|quantization|bias instability|rate ramp/i, null],
+  ];
   const SHADE = 'rgba(255, 170, 0, 0.22)';
   const MAX_INLINE_ARRAY = 64;
 
@@ -20,6 +31,22 @@
   function show(v) {
     if (v === null) return 'null';
     return String(v);  // numbers: the shortest text that reads back as the same double
+  }
+  // A number for a person: 4 significant digits, no trailing zeros.
+  function rounded(v) {
+    if (typeof v !== 'number') return show(v);
+    if (v === 0 || !isFinite(v)) return String(v);
+    const a = Math.abs(v);
+    return a >= 1e-4 && a < 1e7 ? String(+v.toPrecision(4)) : v.toExponential(3).replace(/\.?0+e/, 'e');
+  }
+  // A value rounded to its uncertainty u (2 significant digits of u decide the last digit shown).
+  function toUncertainty(v, u) {
+    if (!(u > 0) || !isFinite(u)) return rounded(v);
+    const digit = Math.floor(Math.log10(u)) - 1;  // the place of u's second significant digit
+    if (digit < -12 || digit > 12 || Math.abs(v) >= 1e7 || Math.abs(v / u) > 1e5) return rounded(v);
+    const step = Math.pow(10, digit);
+    const fixed = (x) => (Math.round(x / step) * step).toFixed(Math.max(0, -digit));
+    return {value: fixed(v), u: fixed(u)};
   }
   const isScalar = (v) => v === null || typeof v !== 'object';
   // Axis ticks that stay readable at any scale (e(R) is ~1e-6 rad): plain up to 6 digits, else exponential.
@@ -71,8 +98,14 @@
     const series = [{label: c.x_label}];
     const bands = [];
     const colors = [];
+    const hidden = [];  // legend rows of the envelopes' edges: drawn, never listed
+    let free = 0;
+    const colorOf = (label) => {
+      for (const [re, color] of QUANTITY) if (re.test(label)) return color || PALETTE[5 + (free++ % 3)];
+      return PALETTE[(3 + free++) % PALETTE.length];
+    };
     c.series.forEach((s, i) => {
-      const color = PALETTE[i % PALETTE.length];
+      const color = colorOf(s.label);
       colors.push(color);
       const scale = s.axis === 1 ? 'y2' : 'y';
       const opts = {label: s.label, stroke: color, width: 1.5, scale: scale, points: {show: false}};
@@ -86,6 +119,7 @@
         opts.dash = [8, 5];
         opts.width = 2;
       }
+      if (s.axis === 1) opts.dash = opts.dash || [2, 3];
       data.push(s.y);
       series.push(opts);
       if (s.min) {
@@ -93,6 +127,7 @@
           data.push(values);
           series.push({label: s.label + ' (' + name + ')', stroke: fade(color, 0.55), width: 1, scale: scale,
                        points: {show: false}});
+          hidden.push(data.length - 1);
           return data.length - 1;
         };
         const lo = edge(s.min, s.min_label);
@@ -101,10 +136,16 @@
       }
     });
     const y2 = c.series.some((s) => s.axis === 1);
-    const axes = [{label: c.x_label, values: ticks}, {label: c.y_label, values: ticks, size: 70}];
+    // Axis text and grid in the page's scheme (uPlot draws them on the canvas, which CSS cannot restyle).
+    const dark = window.matchMedia && window.matchMedia('(prefers-color-scheme: dark)').matches;
+    const ink = {stroke: dark ? '#c8ccd2' : '#333333', grid: {stroke: dark ? '#2c3138' : '#e6e6e6', width: 1},
+                 ticks: {stroke: dark ? '#3a4049' : '#cccccc', width: 1}};
+    const axes = [Object.assign({label: c.x_label, values: ticks}, ink),
+                  Object.assign({label: c.y_label, values: ticks, size: 70}, ink)];
     const scales = {x: {time: false, distr: c.log_x ? 3 : 1}, y: {distr: c.log_y ? 3 : 1}};
     if (y2) {
-      axes.push({label: c.y2_label, scale: 'y2', side: 1, grid: {show: false}, values: ticks, size: 70});
+      axes.push(Object.assign({}, ink, {label: c.y2_label, scale: 'y2', side: 1, grid: {show: false}, values: ticks,
+                                        size: 70}));
       scales.y2 = {distr: 1};
     }
     const shade = (u) => {
@@ -121,14 +162,70 @@
       ctx.restore();
     };
     const width = Math.max(480, Math.min(1100, document.documentElement.clientWidth - 48));
+    // By label: a static legend has no row for x, so rows and series do not share indices.
+    const hideEdges = (u) => {
+      const names = new Set(hidden.map((i) => series[i].label));
+      for (const row of u.root.querySelectorAll('.u-legend .u-series')) {
+        if (names.has(row.textContent.trim())) row.style.display = 'none';
+      }
+    };
+    // A static legend: names only (no "--" values without a cursor), the envelopes' edges left out.
     const plot = new uPlot({width: width, height: 360, series: series, bands: bands, axes: axes, scales: scales,
-                            hooks: {drawClear: [shade]}}, data, box);
+                            legend: {live: false}, hooks: {drawClear: [shade], ready: [hideEdges]}}, data, box);
     if (c.shades.length) {
-      const list = c.shades.map((s) => s.label + ': [' + show(s.from) + ', ' + show(s.to) + ']').join('; ');
+      const list = c.shades.map((s) => s.label + ': [' + rounded(s.from) + ', ' + rounded(s.to) + ']').join('; ');
       box.appendChild(el('p', {class: 'shades'}, 'Shaded: ' + list));
     }
     if (c.caption) box.appendChild(el('p', {class: 'caption'}, c.caption));
     return {id: c.id, colors: colors, plot: plot};
+  }
+
+  function lookup(object, path) {
+    let v = object;
+    for (const part of path.replace(/\[(\d+)\]/g, '.$1').split('.')) v = v === null || v === undefined ? v : v[part];
+    return v;
+  }
+
+  // The card at the top: each result rounded to its uncertainty with its +-, or with its interval; the warnings.
+  function summaryCard(summary, result) {
+    const card = el('section', {class: 'summary', id: 'summary'});
+    const list = el('dl');
+    for (const item of summary.items) {
+      const v = lookup(result, item.key);
+      const dd = el('dd');
+      const unit = item.unit ? ' ' + item.unit : '';
+      if (typeof v !== 'number') {
+        dd.appendChild(el('span', {'data-summary-key': item.key}, show(v)));
+      } else if (item.sd_key) {
+        const r = toUncertainty(v, lookup(result, item.sd_key));
+        if (typeof r === 'string') {
+          dd.appendChild(el('span', {'data-summary-key': item.key}, r));
+        } else {
+          dd.appendChild(el('span', {'data-summary-key': item.key}, r.value));
+          dd.appendChild(document.createTextNode(' \u00b1 '));
+          dd.appendChild(el('span', {'data-summary-key': item.sd_key}, r.u));
+        }
+      } else if (item.lower_key) {
+        const lo = lookup(result, item.lower_key);
+        const hi = lookup(result, item.upper_key);
+        const r = toUncertainty(v, Math.abs(hi - lo) / 2);
+        const text = (x) => (typeof r === 'string' ? rounded(x) : toUncertainty(x, Math.abs(hi - lo) / 2).value);
+        dd.appendChild(el('span', {'data-summary-key': item.key}, text(v)));
+        dd.appendChild(document.createTextNode(' ['));
+        dd.appendChild(el('span', {'data-summary-key': item.lower_key}, text(lo)));
+        dd.appendChild(document.createTextNode(', '));
+        dd.appendChild(el('span', {'data-summary-key': item.upper_key}, text(hi)));
+        dd.appendChild(document.createTextNode(']'));
+      } else {
+        dd.appendChild(el('span', {'data-summary-key': item.key}, rounded(v)));
+      }
+      dd.appendChild(document.createTextNode(unit));
+      list.appendChild(el('dt', {}, item.label));
+      list.appendChild(dd);
+    }
+    card.appendChild(list);
+    for (const w of summary.warnings) card.appendChild(el('p', {class: 'warning'}, '\u26a0 ' + w));
+    return card;
   }
 
   const report = JSON.parse(document.getElementById('foglab-data').textContent);
@@ -145,6 +242,7 @@
   meta.appendChild(el('span', {id: 'foglab-seed'}, seed === null ? 'none' : show(seed)));
   head.appendChild(meta);
   root.appendChild(head);
+  root.appendChild(summaryCard(report.summary || {items: [], warnings: []}, report.result));
   const charts = el('div', {class: 'charts'});
   root.appendChild(charts);
   const drawn = report.charts.map((c) => chart(c, charts));
@@ -152,6 +250,11 @@
   const boxed = (t) => { const d = el('div'); d.appendChild(t); return d; };
   tables.appendChild(boxed(table('Reported numbers (the --json object)', report.result, true)));
   if (report.config !== null) tables.appendChild(boxed(table('Configuration', report.config, false)));
-  root.appendChild(tables);
+  const folded = el('details', {class: 'all-numbers'});
+  folded.appendChild(el('summary', {}, 'Every reported number and the configuration'));
+  folded.appendChild(tables);
+  root.appendChild(folded);
+  // Printing unfolds it: the PDF holds every number.
+  window.addEventListener('beforeprint', () => { folded.open = true; });
   window.foglabReport = {ready: true, charts: drawn.map((d) => ({id: d.id, colors: d.colors}))};
 })();

@@ -16,16 +16,22 @@ namespace foglab {
 namespace {
 
 // A config field as a text row: key, value, unit, doc.
+// One parameter a line; "default" marks a key the file does not set (foglab's default, the paper's gyro where it
+// gives a value), so a silent default such as the latitude shows.
 struct ConfigTextWriter {
   std::string* out;
+  const GyroConfig* config;
+  std::string_view section;
   template <class T>
   void operator()(std::string_view key, T& value, const FieldInfo& info) {
+    const bool from_file =
+        config->source_file.empty() || config->source_lines.contains(std::string(section) + "." + std::string(key));
     std::string v;
     if constexpr (std::is_enum_v<T>) v = std::string(enum_to_name(value));
     else if constexpr (std::is_same_v<T, bool>) v = value ? "true" : "false";
     else if constexpr (std::is_same_v<T, std::string>) v = value.empty() ? "\"\"" : value;
     else v = fmt::format("{}", value);
-    *out += fmt::format("  {:<22} {:>14} {:<12} {}\n", key, v, info.unit, info.doc);
+    *out += fmt::format("  {:<30} {:>14} {:<7} {:<12} {}\n", key, v, from_file ? "" : "default", info.unit, info.doc);
   }
 };
 
@@ -60,10 +66,14 @@ std::string gyro_info_text(GyroConfig config) {
         fmt::format("[{:.6g}, {:.6g}]", applied[0].get<double>(), applied[1].get<double>()), "deg/h");
     row("  half width", fmt::format("{:.6g}", 0.5 * (band[1].get<double>() - band[0].get<double>())), "deg/h");
   }
-  out += "\nParameters\n";
+  out += config.source_file.empty()
+             ? "\nParameters\n"
+             : "\nParameters (\"default\": not in the file, foglab's default)\n";
+  const GyroConfig& given = config;
   config.for_each_section([&](auto& section) {
-    out += fmt::format(" [{}]\n", std::remove_reference_t<decltype(section)>::kSection);
-    ConfigTextWriter w{&out};
+    const std::string_view name = std::remove_reference_t<decltype(section)>::kSection;
+    out += fmt::format(" [{}]\n", name);
+    ConfigTextWriter w{&out, &given, name};
     section.visit(w);
   });
   return out;

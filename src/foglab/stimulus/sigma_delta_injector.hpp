@@ -41,6 +41,10 @@ class SigmaDeltaInjector {
     fraction_ = static_cast<std::uint64_t>(rate_word) & (kOne - 1);
   }
   constexpr void reset() noexcept { accumulator_ = 0; }
+  // Starts the fractional accumulator at a_0 (mod 2^F) instead of 0. a_0 = 2^(F-1) (half scale) places the first
+  // carry of +W and of -W equally far from tau 0, so a short pattern is symmetric in the sign of the rate; the RTL
+  // (hw/rtl) resets to 0, which stays the default.
+  constexpr void preload(std::uint64_t a0) noexcept { accumulator_ = a0 & static_cast<std::uint64_t>(kOne - 1); }
 
   // The step of this tau, in DAC LSB.
   constexpr std::int64_t step() noexcept {
