@@ -32,10 +32,15 @@ class AllanHeaderless : public foglab::test::CliFixture {
 
 TEST_F(AllanHeaderless, AMonotonicFirstColumnIsTheTime) {
   const std::string log = write_log("daq.txt", 4000, true);
+  const std::string assumed = "assumed column 0 is the time in s and column 1 the rate";
+  const foglab::test::CliRun text = run_cli("allan " + log, dir_);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.err.find("foglab allan: warning: " + assumed), std::string::npos) << text.err;
+  // With --json, stdout is the object alone: the assumption is among its warnings.
   const foglab::test::CliRun r = run_cli("allan " + log + " --json", dir_);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("assumed column 0 is the time in s and column 1 the rate"), std::string::npos) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["warnings"][0].get<std::string>().rfind(assumed, 0), 0u) << j["warnings"];
   EXPECT_NEAR(j["tau_s"][0].get<double>(), 0.01, 1e-9);  // tau0 from the time column's mean interval
 }
 

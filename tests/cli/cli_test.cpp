@@ -135,7 +135,11 @@ TEST_F(Cli, BadInputExitsTwoWithOneLine) {
   expect_bad_input("simulate " + example() + " --out " + (dir_ / "t.txt").string(), "unsupported extension");
   expect_bad_input("simulate " + example() + " --out " + (dir_ / "no/dir/t.csv").string(), "cannot write");
   expect_bad_input("simulate " + example() + " --bogus", "bogus");
-  expect_bad_input("", "subcommand");
+  // `foglab` alone: status 2 and one line, after the overview on stdout (usage_messages_test.cpp).
+  const RunResult bare = run("");
+  EXPECT_EQ(bare.status, 2);
+  EXPECT_EQ(std::count(bare.err.begin(), bare.err.end(), '\n'), 1) << bare.err;
+  EXPECT_NE(bare.err.find("no command given"), std::string::npos) << bare.err;
   expect_bad_input("frobnicate", "frobnicate");
   expect_bad_input("simulate", "gyro");
 }

@@ -77,7 +77,7 @@ TEST_F(JsonKeys, EveryCommandWritesTheKeysOfItsCheckedInList) {
     for (const auto& k : got) EXPECT_TRUE(want.count(k)) << name << ": key " << k << " is not in " << name << ".txt";
     ++checked;
   }
-  EXPECT_EQ(checked, 16);
+  EXPECT_EQ(checked, 17);
 }
 
 }  // namespace

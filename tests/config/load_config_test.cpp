@@ -98,7 +98,7 @@ TEST(LoadConfig, DerivedQuantitiesOfThePapersGyro) {
 
 TEST(LoadConfig, ErrorsNameFileLineAndKey) {
   std::string text = std::string(kMinimal) + "[loop]\nramp_bitz = 15\n";
-  EXPECT_EQ(error_of(text), "g.toml:6: loop.ramp_bitz: unknown key");
+  EXPECT_EQ(error_of(text), "g.toml:6: loop.ramp_bitz: unknown key (did you mean 'ramp_bits'?)");
   text = std::string(kMinimal) + "[loop]\nramp_bits = \"15\"\n";
   EXPECT_EQ(error_of(text), "g.toml:6: loop.ramp_bits: expected an integer");
   text = std::string(kMinimal) + "[loop]\ngain = 1.5\n";
@@ -162,7 +162,7 @@ TEST(LoadConfig, SuppressionSectionLoadsAndRejectsBadValues) {
   text = std::string(kMinimal) + "[suppression]\ndither = \"sine\"\n";
   EXPECT_NE(error_of(text).find("g.toml:6: suppression.dither:"), std::string::npos) << error_of(text);
   text = std::string(kMinimal) + "[suppression]\njump_interval = 0.001\n";
-  EXPECT_EQ(error_of(text), "g.toml:6: suppression.jump_interval: unknown key");
+  EXPECT_EQ(error_of(text), "g.toml:6: suppression.jump_interval: unknown key (did you mean 'jump_interval_s'?)");
   text = std::string(kMinimal) + "[suppression]\ndither_frequency_hz = -1\n";
   EXPECT_NE(error_of(text).find("suppression.dither_frequency_hz"), std::string::npos) << error_of(text);
   text = std::string(kMinimal) + "[sample]\nmodulation = \"four-state\"\n[suppression]\n"

@@ -165,7 +165,10 @@ for (const [path, text] of shown.summary) {
   if (typeof value !== 'number') { check(text === String(value), `summary ${path}: '${text}', --json ${value}`); continue; }
   const m = /^(-?\d*)(?:\.(\d+))?(?:e([-+]?\d+))?$/.exec(text);
   if (!m) { failures.push(`summary ${path}: '${text}' is not a number`); continue; }
-  const decimals = (m[2] || '').length - Number(m[3] || 0);
+  // The last digit shown sets the rounding step: 0.05809 (5 decimals), 2.5e-7, and -215000 (a value rounded to its
+  // uncertainty's thousands shows its place by trailing zeros).
+  const trailing = m[2] === undefined && m[3] === undefined ? (/0*$/.exec(m[1])[0].length) : 0;
+  const decimals = (m[2] || '').length - Number(m[3] || 0) - trailing;
   const tolerance = 0.5 * 10 ** -decimals * (1 + 1e-9) + Math.abs(value) * 1e-12;
   check(Math.abs(Number(text) - value) <= tolerance, `summary ${path}: '${text}' is not --json's ${value} rounded`);
 }
