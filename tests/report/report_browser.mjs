@@ -12,7 +12,7 @@
 //    edge (min/max, lower/upper) is listed.
 // A screenshot of the page is left in WORK/CASE.png, and its print to PDF in WORK/CASE.pdf.
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, rmSync } from 'node:fs';
+import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { isDeepStrictEqual } from 'node:util';
@@ -36,7 +36,16 @@ function runFoglab(args) {
 // gyro's injected sweep (2400 s of gyro time, ~2 s), short constant-rate runs, the phase engine's e(R).
 const cases = {
   deadband: () => ['deadband', gyro, '--method', 'injected'],
+  'deadband-adaptive': () => ['deadband', gyro, '--strategy', 'adaptive'],
+  'deadband-turntable': () => ['deadband', gyro, '--method', 'turntable', '--table-rate', '0.004'],
   simulate: () => ['simulate', gyro, '--rate', '0.2', '--duration', '400'],
+  // A DAQ's headerless time, rate file: column 0 taken as time, the chart named by file and column.
+  'allan-headerless': () => {
+    const lines = [];
+    for (let i = 0; i < 20000; ++i) lines.push(`${(i * 0.01).toFixed(2)} ${(0.1 + Math.sin(i * 7.3) * 0.05).toFixed(6)}`);
+    writeFileSync(join(work, 'daq.txt'), lines.join('\n') + '\n');
+    return ['allan', join(work, 'daq.txt'), '--units', 'deg/s'];
+  },
   characterize: () => ['characterize', gyro, '--engine', 'phase', '--points', '32'],
   allan: () => ['allan', join(source, 'data/kvh1750_static.jsonl'), '--rate-col', 'wx,wy', '--units', 'deg/s',
                 '--rate-hz', '250'],

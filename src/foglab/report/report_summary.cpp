@@ -79,23 +79,25 @@ void deadband_card(Card& c, const nlohmann::ordered_json& r) {
 }
 
 void allan_card(Card& c, const nlohmann::ordered_json& r) {
+  // One rate column: its fields at the top level; several: under axes[i].
   const nlohmann::ordered_json* axes = at_path(r, "axes");
-  const std::size_t n = axes && axes->is_array() ? axes->size() : 0;
+  const bool several = axes && axes->is_array();
+  const std::size_t n = several ? axes->size() : 1;
   static constexpr std::array<std::array<const char*, 3>, 3> kTerms{{
       {"ARW", "arw_deg_per_sqrt_h", "deg/sqrt(h)"},
       {"bias instability", "bias_instability_deg_per_h", "deg/h"},
       {"rate random walk", "rate_random_walk_deg_per_h_per_sqrt_h", "deg/h/sqrt(h)"},
   }};
   for (std::size_t a = 0; a < n; ++a) {
-    const std::string axis = fmt::format("axes[{}]", a);
-    const std::string column = (*axes)[a].value("column", std::to_string(a));
+    const std::string axis = several ? fmt::format("axes[{}].", a) : "";
+    const std::string column = several ? (*axes)[a].value("column", std::to_string(a)) : "";
     for (const auto& [label, key, unit] : kTerms) {
-      const std::string readout = fmt::format("{}.readouts.{}", axis, key);
+      const std::string readout = fmt::format("{}readouts.{}", axis, key);
       const std::string name = n > 1 ? fmt::format("{}, {}", label, column) : std::string(label);
       if (at_path(r, readout + ".value")) {
         c.interval_item(name, readout + ".value", unit, readout + ".lower", readout + ".upper");
       } else {
-        c.item(name, axis + "." + key, unit);
+        c.item(name, axis + key, unit);
       }
     }
   }
