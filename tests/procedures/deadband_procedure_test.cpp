@@ -250,11 +250,15 @@ TEST(InjectedSelfTest, AnInjectorThatDoesNotTrackVpiMisreadsByTheDacError) {
   c.injector.track_vpi = false;
   const DeadbandResult untracked = run_deadband(c, o);
   ASSERT_TRUE(tracked.fit_ok) << tracked.fit_failure;
-  ASSERT_TRUE(untracked.fit_ok) << untracked.fit_failure;
   const double hw_tracked = 0.5 * (tracked.upper_rad_per_s - tracked.lower_rad_per_s);
   const double hw_untracked = 0.5 * (untracked.upper_rad_per_s - untracked.lower_rad_per_s);
-  EXPECT_NEAR(hw_untracked / hw_tracked, 1.0 / 1.03, 0.01);
   EXPECT_NEAR(hw_tracked / h, 1.0, 0.1);
+  // Untracked, the swept model (which takes the injected rate as nominal) leaves residuals of ~20 % of h: the fit is
+  // reported failed, and the model-free reading, lagging as the tracked one does, shows the shrink.
+  EXPECT_FALSE(untracked.fit_ok);
+  EXPECT_EQ(untracked.source, BandSource::kZeroOutput);
+  const double raw_tracked = 0.5 * (tracked.raw.upper_rad_per_s - tracked.raw.lower_rad_per_s);
+  EXPECT_NEAR(hw_untracked / raw_tracked, 1.0 / 1.03, 0.01) << hw_untracked / raw_tracked;
 }
 
 TEST(TurntableTest, ThePapersExperiment) {
@@ -263,6 +267,7 @@ TEST(TurntableTest, ThePapersExperiment) {
   const GyroConfig c = load_gyro_config(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
   DeadbandOptions o;
   o.method = DeadbandMethod::kTurntable;
+  o.table_rate_deg_per_s = 0.001;  // the paper's (the default is the gyro's: a lag of 2 % of h)
   const DeadbandResult r = run_deadband(c, o);
   const DerivedQuantities d = derive(c);
   const double h = lock_interval_rate_rad_per_s(c)->upper_rad;
@@ -292,7 +297,13 @@ TEST(InjectedSelfTest, ThePapersGyroSelfTestFindsTheTurntableBand) {
   ASSERT_TRUE(r.fit_ok) << r.fit_failure;
   EXPECT_NEAR(r.upper_rad_per_s, h, 0.01 * h);
   EXPECT_NEAR(r.lower_rad_per_s, -h, 0.01 * h);
-  EXPECT_NEAR(r.gyro_time_s, 2400.0, 1.0);
+  // The default sweep (the gyro's, not the paper's 2400 s): the lag S tau/k is 2 % of h over c +- 2.5 h, so the
+  // sweep lasts 5 h / S = 250 tau/k of gyro time.
+  const double t_lock = derive(c).tau_s / c.crosstalk.k;
+  EXPECT_NEAR(r.lag_rad_per_s, 0.02 * h, 1e-4 * h);
+  EXPECT_NEAR(r.gyro_time_s, 250.0 * t_lock, 1.0);
+  EXPECT_TRUE(r.resolved);
+  EXPECT_LE(std::abs(r.half_width_rad_per_s() - h), 3.0 * r.half_width_sd_rad_per_s);
 }
 
 TEST(RateProfiles, SweepStepsAndCsv) {

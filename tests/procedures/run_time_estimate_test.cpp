@@ -14,7 +14,7 @@ namespace {
 
 TEST(RunTimeEstimate, IsStepsOverThroughput) {
   const GyroConfig c = test::paper_gyro();
-  EXPECT_DOUBLE_EQ(estimated_run_s(2e7, EngineKind::kPhase, c), 1.0);
+  EXPECT_DOUBLE_EQ(estimated_run_s(kPhaseStepsPerS, EngineKind::kPhase, c), 1.0);
   EXPECT_DOUBLE_EQ(estimated_run_s(2e7, EngineKind::kSample, c), static_cast<double>(c.sample.samples_per_tau));
 }
 

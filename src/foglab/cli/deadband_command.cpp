@@ -76,8 +76,8 @@ Command register_deadband(CLI::App& root) {
   app->add_option("--true-rate", o->arguments.true_rate, "true applied rotation during the self-test (deg/h unless suffixed)");
   // A rate table turns at most ~100 deg/s while still resolving the earth rate's sine; the span is at most a turn;
   // a tilt beyond +-90 deg turns the axis over. --span 0: from the expected band (with_defaults).
-  app->add_option("--table-rate", o->arguments.table_rate_deg_per_s, "turntable rate, deg/s")
-      ->check(number_in(kTableRateRange));
+  app->add_option("--table-rate", o->arguments.table_rate_deg_per_s,
+                  "turntable rate, deg/s (0: the rate whose lag is 2 % of the expected half width)");
   app->add_option("--span", o->arguments.span_deg, "turntable sweep through east, deg (0: from the expected band)")
       ->check(number_in(kSpanRange));
   app->add_option("--tilt", o->arguments.tilt_deg, "tilt of the input axis, deg")

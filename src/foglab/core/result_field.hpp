@@ -31,6 +31,7 @@ struct ResultField {
   std::string_view unit = "";  // the unit of the written value, as printed after it in text
   bool summary = false;        // one of the lines of the text summary
   int digits = 6;              // significant digits in the text summary
+  double sd = -1.0;            // >= 0: the value's standard deviation (stored units), printed "value ± sd" in text
 };
 
 // A rate stored in rad/s and written in deg/h (a rate of change in rad/s^2 written in (deg/h)/s: pass that unit).

@@ -16,7 +16,7 @@ DeadbandOptions deadband_options_from(const DeadbandArguments& o, const GyroConf
   const double offset = opt.true_rate_rad_per_s + d.earth_rate_input_rad_per_s;
   check_unambiguous_rate(offset, "--true-rate", o.true_rate, config);
   parse_sweep_arguments(o.sweep, d, offset, config, opt);
-  check_number_in(o.table_rate_deg_per_s, "--table-rate", kTableRateRange);
+  if (o.table_rate_deg_per_s != 0.0) check_number_in(o.table_rate_deg_per_s, "--table-rate", kTableRateRange);
   check_number_in(o.span_deg, "--span", kSpanRange);
   check_number_in(o.tilt_deg, "--tilt", kTiltRange);
   opt.table_rate_deg_per_s = o.table_rate_deg_per_s;

@@ -22,7 +22,7 @@ struct DeadbandArguments {
   std::string method = "injected";  // injected | turntable
   SweepArguments sweep;
   std::string true_rate = "0";      // deg/h unless suffixed
-  double table_rate_deg_per_s = 0.001;
+  double table_rate_deg_per_s = 0.0;  // 0: from the gyro (with_defaults)
   double span_deg = 0.0;            // 0: from the expected band
   double tilt_deg = 0.0;
   std::string block;                // analysis block length, s unless suffixed ("" = automatic)

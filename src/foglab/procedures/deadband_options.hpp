@@ -26,7 +26,7 @@ struct DeadbandOptions {
   double sweep_rate_rad_per_s2 = 0.0;
   double true_rate_rad_per_s = 0.0;
   // turntable
-  double table_rate_deg_per_s = 0.001;
+  double table_rate_deg_per_s = 0.0;  // 0: from the gyro (with_defaults)
   double span_deg = 0.0;
   double tilt_deg = 0.0;
   EngineKind engine = EngineKind::kPhase;

@@ -123,5 +123,8 @@ DeadbandPlan plan_deadband(const GyroConfig& config, double precision);
 
 // The precision `foglab plan` and the Python package's plan() take by default (2 % of the half width).
 inline constexpr double kDefaultPlanPrecision = 0.02;
+// `deadband`'s default sweep and table rates make the lag S T this fraction of the half width (with_defaults in
+// deadband_procedure.hpp); the noise is left to the reported uncertainty, which says when the band is not resolved.
+inline constexpr double kDefaultLagFraction = 0.02;
 
 }  // namespace foglab

@@ -14,6 +14,7 @@
 #include "foglab/loop/drive_block.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/loop/phase_engine.hpp"
+#include "foglab/loop/ramp.hpp"
 #include "foglab/loop/sample_engine.hpp"
 #include "foglab/procedures/board_procedure.hpp"
 #include "foglab/procedures/deadband_plan.hpp"
@@ -23,7 +24,12 @@
 namespace foglab {
 namespace {
 
+// Without a closed-form band (circuit crosstalk), the sweep crosses the stand-in band +-2.5 h in this time.
 constexpr double kDefaultSweepTime_s = 2400.0;
+// A fit whose residual rms exceeds this many block-noise sigmas and this fraction of the half width failed
+// (analyze_sweep).
+constexpr double kMaxResidualToNoise = 3.0;
+constexpr double kMaxResidualToHalfWidth = 0.1;
 
 // Half-width and centre of the closed-form band (input rate), or a 1 deg/h stand-in when there is none.
 void expected_band(const GyroConfig& c, double& center, double& half) {
@@ -130,6 +136,52 @@ double ramp_diffusion(const SweepRecord& rec, const ZeroOutputReading& raw, doub
   return sigma_b * sigma_b * ks * ks * rec.block_s / (2.0 * tau * tau);
 }
 
+// The best estimate's uncertainties (DeadbandResult's *_sd) and T = tau / k_eff.
+//  - fit: the half width's and the bias's sds (the centre moves by the bias), each with the block's quantisation
+//    |S| T_b / sqrt(12) in quadrature (the record holds block means: a floor for noiseless records, whose residuals
+//    alone would claim more) and the exit scatter below (one crossing per edge: the deterministic fit's residuals
+//    do not show it; the noise-aware fit's exit-time term is of the same physics, so this errs long there); each
+//    edge the two in quadrature.
+//  - model-free reading: per edge in quadrature the exit scatter k_eff sigma_R / K_s = sqrt(D tau k_eff) / K_s
+//    (deadband_plan.hpp; D the record's ramp diffusion), the block's quantisation |S| T_b / sqrt(12) and the edge's
+//    dynamic error: the exit reads late by the lag L = |S| T, the entry early by the input the sweep covers while the
+//    ramp creeps through the bottleneck of the last cycle before lock: near the edge at a distance x that passage
+//    takes about T sqrt(h / x), so x = |S| T sqrt(h / x), x = (L^2 h)^(1/3).
+// k_eff = the band's phase width over the ramp range; its sd scales with the half width's.
+void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuantities& d) {
+  const double half = r.half_width_rad_per_s();
+  const double s_abs = std::abs(r.raw.sweep_rate_rad_per_s2);
+  const double block = s_abs * r.record.block_s / std::sqrt(12.0);
+  const double range = ramp_range_max_rad(c.loop.ramp_reset) - ramp_range_min_rad(c.loop.ramp_reset);
+  const double k_eff = 2.0 * half * d.sagnac_scale_s / range;
+  const double scatter = std::sqrt(std::max(0.0, r.diffusion_rad2_per_s * d.tau_s * k_eff)) / d.sagnac_scale_s;
+  if (r.source == BandSource::kFit) {
+    // One crossing of each edge: its scatter moves the half width and the centre by scatter / sqrt 2 each.
+    r.half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, block, scatter / std::sqrt(2.0));
+    r.center_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, block, scatter / std::sqrt(2.0));
+    r.lower_sd_rad_per_s = r.upper_sd_rad_per_s = std::hypot(r.half_width_sd_rad_per_s, r.center_sd_rad_per_s);
+  } else if (r.source == BandSource::kZeroOutput) {
+    const double lag = k_eff > 0.0 ? s_abs * d.tau_s / k_eff : 0.0;
+    const double entry = std::cbrt(lag * lag * half);
+    const bool rising = r.raw.sweep_rate_rad_per_s2 >= 0.0;
+    const double sd_entry = std::hypot(scatter, block, entry);
+    const double sd_exit = std::hypot(scatter, block, lag);
+    r.lower_sd_rad_per_s = rising ? sd_entry : sd_exit;
+    r.upper_sd_rad_per_s = rising ? sd_exit : sd_entry;
+    r.half_width_sd_rad_per_s = r.center_sd_rad_per_s = 0.5 * std::hypot(sd_entry, sd_exit);
+  }
+  r.k_sd = half > 0.0 ? r.k_estimate * r.half_width_sd_rad_per_s / half : 0.0;
+  if (c.crosstalk.model == CrosstalkModel::kLinear && r.source == BandSource::kFit) r.k_sd = r.fit.scale_sd;
+  r.time_constant_s = r.k_estimate > 0.0 ? d.tau_s / r.k_estimate : 0.0;
+  r.time_constant_sd_s = r.k_estimate > 0.0 ? r.time_constant_s * r.k_sd / r.k_estimate : 0.0;
+  r.resolved = r.raw.found && r.source != BandSource::kNone && half > 0.0 &&
+               r.half_width_sd_rad_per_s <= kResolvedSdFraction * half;
+  for (double* x : {&r.lower_sd_rad_per_s, &r.upper_sd_rad_per_s, &r.half_width_sd_rad_per_s, &r.center_sd_rad_per_s,
+                    &r.k_sd, &r.time_constant_s, &r.time_constant_sd_s}) {
+    if (!std::isfinite(*x)) *x = 0.0, r.resolved = false;
+  }
+}
+
 }  // namespace
 
 // Runs the engine over the sweep and keeps block means of input (true + nominal injected) and output.
@@ -185,21 +237,28 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   double center = 0.0;
   double half = 0.0;
   expected_band(c, center, half);
+  // The sweep rate of the input whose lag S T is kDefaultLagFraction of the half width (deadband_plan.hpp), T = tau /
+  // k_eff; without a closed form, the band's stand-in crossed in kDefaultSweepTime_s.
+  const std::optional<BandModel> band = band_model(c);
+  const double lag_rate = band ? kDefaultLagFraction * band->half_width_rad_per_s / band->time_constant_s
+                               : 5.0 * half / kDefaultSweepTime_s;
   if (o.method == DeadbandMethod::kInjected) {
-    // Sweep the input over the expected band +-2.5 half-widths in 2400 s.
+    // Sweep the input over the expected band +-2.5 half-widths.
     const double offset = o.true_rate_rad_per_s + deg_per_h_to_rad_per_s(d.earth_rate_input_deg_per_h);
     if (o.from_rad_per_s == 0.0 && o.to_rad_per_s == 0.0) {
       o.from_rad_per_s = center - 2.5 * half - offset;
       o.to_rad_per_s = center + 2.5 * half - offset;
     }
-    if (o.sweep_rate_rad_per_s2 == 0.0) {
-      o.sweep_rate_rad_per_s2 = std::abs(o.to_rad_per_s - o.from_rad_per_s) / kDefaultSweepTime_s;
-    }
-  } else if (o.span_deg == 0.0) {
+    if (o.sweep_rate_rad_per_s2 == 0.0) o.sweep_rate_rad_per_s2 = lag_rate;
+    return o;
+  }
+  const double h = deg_per_h_to_rad_per_s(d.earth_rate_horizontal_deg_per_h);
+  if (o.span_deg == 0.0) {
     // A span that crosses the expected band +-3 half-widths: sin(alpha) Omega_h = 3 half.
-    const double h = deg_per_h_to_rad_per_s(d.earth_rate_horizontal_deg_per_h);
     o.span_deg = 2.0 * std::asin(std::min(1.0, (std::abs(center) + 3.0 * half) / h)) * kDegPerRad;
   }
+  // Past east the table sweeps the input at Omega_h omega: omega = S / Omega_h, within the table's range.
+  if (o.table_rate_deg_per_s == 0.0) o.table_rate_deg_per_s = std::min(100.0, lag_rate / h * kDegPerRad);
   return o;
 }
 
@@ -278,6 +337,22 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
       r.fit_failure = "its uncertainty is not finite (a degenerate covariance)";
     }
   }
+  // A fit describes the record only if what it leaves is the record's noise: a residual rms beyond
+  // kMaxResidualToNoise block-noise sigmas (zero_output.hpp's MAD of successive differences, blind to a misfit's
+  // slow structure) and beyond kMaxResidualToHalfWidth of the band is a model that missed, whatever its covariance
+  // says. (The second bound: the swept model is the phase loop's; the sample engine's gain loop and ADC leave about
+  // 6 % of h in residuals around fits that read the band to 1 %.)
+  const double fit_half = 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s);
+  if (r.fit_ok && r.fit_failure.empty() &&
+      r.fit.residual_rms_rad_per_s > std::max(kMaxResidualToNoise * r.raw.noise_rad_per_s,
+                                              kMaxResidualToHalfWidth * fit_half)) {
+    r.fit_failure = fmt::format("its residual rms ({:.3g} deg/h) is {:.1f} times the record's block noise ({:.3g} "
+                                "deg/h) and {:.0f} % of the half width: the model does not describe the record",
+                                rad_per_s_to_deg_per_h(r.fit.residual_rms_rad_per_s),
+                                r.fit.residual_rms_rad_per_s / r.raw.noise_rad_per_s,
+                                rad_per_s_to_deg_per_h(r.raw.noise_rad_per_s),
+                                100.0 * r.fit.residual_rms_rad_per_s / fit_half);
+  }
   if (!r.fit_failure.empty()) r.fit_ok = false;
   // What is written stays finite whatever the fit did (the JSON refuses NaN): a failed fit's numbers are its own.
   for (double* x : {&r.fit.scale_sd, &r.fit.bias_sd_rad_per_s, &r.fit_half_width_sd_rad_per_s, &r.fit.params.scale,
@@ -299,13 +374,14 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.source = r.raw.found ? BandSource::kZeroOutput : BandSource::kNone;
   }
   // k: the fit's for the linear model; otherwise the linear k of the same band width in this architecture.
+  const double range = c.loop.ramp_reset == RampReset::kBipolar ? 2.0 * kTwoPi : kTwoPi;
   if (c.crosstalk.model == CrosstalkModel::kLinear && r.fit_ok) {
     r.k_estimate = r.fit.params.scale;
   } else {
     const double width_phase = (r.upper_rad_per_s - r.lower_rad_per_s) * d.sagnac_scale_s;
-    const double range = c.loop.ramp_reset == RampReset::kBipolar ? 2.0 * kTwoPi : kTwoPi;
     r.k_estimate = width_phase / range;
   }
+  fill_uncertainty(r, c, d);
   return r;
 }
 

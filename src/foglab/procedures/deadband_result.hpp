@@ -32,6 +32,9 @@ inline constexpr std::array kFitModelNames{std::pair{std::string_view("determini
                                            std::pair{std::string_view("noise-aware"), FitModel::kNoiseAware}};
 constexpr EnumNames<FitModel> enum_names(FitModel) { return kFitModelNames; }
 
+// A band whose half width's sd exceeds this fraction of the half width is reported "not resolved".
+inline constexpr double kResolvedSdFraction = 1.0 / 3.0;
+
 struct DeadbandResult {
   DeadbandMethod method = DeadbandMethod::kInjected;
   // Best estimate (input rates, rad/s) and where it came from.
@@ -40,6 +43,17 @@ struct DeadbandResult {
   BandSource source = BandSource::kFit;
   double k_estimate = 0.0;
   double gyro_time_s = 0.0;
+  // The best estimate's standard deviations (analyze_sweep: the fit's, or the model-free reading's scatter, block
+  // and lag terms), the loop's time constant T = tau / k_eff it implies, and whether the band is resolved: found,
+  // with the half width's sd at most kResolvedSdFraction of the half width.
+  double lower_sd_rad_per_s = 0.0;
+  double upper_sd_rad_per_s = 0.0;
+  double half_width_sd_rad_per_s = 0.0;
+  double center_sd_rad_per_s = 0.0;
+  double k_sd = 0.0;
+  double time_constant_s = 0.0;
+  double time_constant_sd_s = 0.0;
+  bool resolved = false;
   ZeroOutputReading raw;
   double k_plateau = 0.0;
   SweptFit fit;
@@ -81,6 +95,12 @@ namespace deadband_result_detail {
 // The dead-band results' rates, to 5 significant digits in the text.
 constexpr ResultField rate(std::string_view doc, bool summary = false) { return deg_per_h(doc, summary, 5); }
 
+// The field f printed with its standard deviation (stored units, as the value).
+constexpr ResultField with_sd(ResultField f, double sd) {
+  f.sd = sd;
+  return f;
+}
+
 // The "fit" object: the swept-model fit's parameters, their sds and its window.
 struct FitView {
   const DeadbandResult& r;
@@ -96,7 +116,7 @@ struct FitView {
     v("bias_sd_deg_per_h", f.bias_sd_rad_per_s, rate("sd of the fitted bias"));
     v("lower_deg_per_h", r.fit_lower_rad_per_s, rate("fitted lower edge"));
     v("upper_deg_per_h", r.fit_upper_rad_per_s, rate("fitted upper edge"));
-    v("half_width_sd_deg_per_h", r.fit_half_width_sd_rad_per_s, rate("sd of the half width", true));
+    v("half_width_sd_deg_per_h", r.fit_half_width_sd_rad_per_s, rate("sd of the fit's half width"));
     v("residual_rms_deg_per_h", f.residual_rms_rad_per_s, rate("fit residual rms"));
     v("iterations", f.iterations, {});
     v("model", r.fit_model, {.doc = "fit model", .summary = r.fit_ok});
@@ -158,13 +178,24 @@ template <class V>
 void DeadbandResult::visit(V& v) const {
   using deadband_result_detail::rate;
   const DeadbandOptions& o = options;
+  using deadband_result_detail::with_sd;
   v("method", method, {.doc = "method", .summary = true});
-  v("lower_deg_per_h", lower_rad_per_s, rate("dead band lower edge", true));
-  v("upper_deg_per_h", upper_rad_per_s, rate("dead band upper edge", true));
-  v("half_width_deg_per_h", half_width_rad_per_s(), rate("half width", true));
-  v("center_deg_per_h", center_rad_per_s(), rate("center", true));
+  v("found", raw.found, {.doc = "zero output found", .summary = !raw.found});
+  v("resolved", resolved, {.doc = "band resolved", .summary = true});
+  v("lower_deg_per_h", lower_rad_per_s, with_sd(rate("dead band lower edge", true), lower_sd_rad_per_s));
+  v("upper_deg_per_h", upper_rad_per_s, with_sd(rate("dead band upper edge", true), upper_sd_rad_per_s));
+  v("half_width_deg_per_h", half_width_rad_per_s(), with_sd(rate("half width", true), half_width_sd_rad_per_s));
+  v("center_deg_per_h", center_rad_per_s(), with_sd(rate("center", true), center_sd_rad_per_s));
+  v("lower_sd_deg_per_h", lower_sd_rad_per_s, rate("sd of the lower edge"));
+  v("upper_sd_deg_per_h", upper_sd_rad_per_s, rate("sd of the upper edge"));
+  v("half_width_sd_deg_per_h", half_width_sd_rad_per_s, rate("sd of the half width"));
+  v("center_sd_deg_per_h", center_sd_rad_per_s, rate("sd of the center"));
   v("half_width_source", source, {.doc = "read from", .summary = true});
-  v("k_estimate", k_estimate, {.doc = "k estimate", .summary = true, .digits = 5});
+  v("k_estimate", k_estimate, with_sd({.doc = "k estimate", .summary = true, .digits = 5}, k_sd));
+  v("k_sd", k_sd, {.doc = "sd of k"});
+  v("time_constant_s", time_constant_s,
+    with_sd({.doc = "tau/k (loop time constant)", .unit = "s", .summary = true, .digits = 5}, time_constant_sd_s));
+  v("time_constant_sd_s", time_constant_sd_s, {.doc = "sd of tau/k", .unit = "s"});
   v("gyro_time_s", gyro_time_s, {.doc = "gyro time", .unit = "s", .summary = true});
   if (method == DeadbandMethod::kTurntable) {
     v("zero_output_duration_s", raw.found ? raw.end_s - raw.start_s : 0.0,
