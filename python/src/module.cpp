@@ -361,7 +361,8 @@ PYBIND11_MODULE(_foglab, m) {
       },
       py::arg("gyro"), py::arg("method") = DeadbandArguments{}.method, py::arg("from_") = py::none(),
       py::arg("to") = py::none(), py::arg("sweep_rate") = py::none(), py::arg("true_rate") = DeadbandArguments{}.true_rate,
-      py::arg("table_rate") = py::none(), py::arg("span") = py::none(), py::arg("tilt") = py::none(), py::arg("block") = py::none(), py::arg("out") = py::none(),
+      py::arg("table_rate") = py::none(), py::arg("span") = py::none(), py::arg("tilt") = py::none(),
+      py::arg("block") = py::none(), py::arg("out") = py::none(),
       py::arg("engine") = py::none(), py::arg("strategy") = DeadbandArguments{}.strategy,
       py::arg("points") = true, py::arg("seed") = py::none(), py::arg("allow_long") = false,
       doc("Measures the dead band: the simulated-rate self-test (method='injected') or the turntable; "

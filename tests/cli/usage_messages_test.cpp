@@ -102,7 +102,7 @@ TEST_F(UsageMessages, HelpShowsEveryDefaultAndTheUnitSpellings) {
   const std::string line = d.out.substr(table, d.out.find('\n', table) - table);
   EXPECT_NE(line.find("deg/s unless suffixed"), std::string::npos) << line;
   EXPECT_NE(line.find("dph"), std::string::npos) << line;
-  EXPECT_NE(line.find("default 0.001 deg/s"), std::string::npos) << line;
+  EXPECT_NE(line.find("2 % of the expected half width"), std::string::npos) << line;
 }
 
 TEST_F(UsageMessages, BareFoglabAndHelpPrintTheOverview) {

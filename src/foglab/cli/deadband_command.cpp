@@ -82,7 +82,7 @@ Command register_deadband(CLI::App& root) {
   // The turntable's options take their units (procedures/deadband_arguments.hpp checks their ranges); the method
   // that does not use them refuses them.
   app->add_option("--table-rate", o->arguments.table_rate,
-                  rate_help("turntable rate; default 0.001 deg/s", "deg/s"))
+                  rate_help("turntable rate; default (or 0): the rate whose lag is 2 % of the expected half width", "deg/s"))
       ->type_name("W");
   app->add_option("--span", o->arguments.span,
                   angle_help("turntable sweep through east; default from the expected band"))

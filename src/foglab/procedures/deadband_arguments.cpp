@@ -37,10 +37,13 @@ void refuse_unused_options(const DeadbandArguments& o) {
 }
 
 // A turntable option's text in its unit, range-checked with the CLI parser's words ("" leaves `value` as it is).
+// zero_is_default: a 0 asks for the default as "" does (--table-rate 0: from the gyro).
 template <class Parse>
-void parse_table_option(const std::string& text, const char* option, NumberRange range, Parse parse, double& value) {
+void parse_table_option(const std::string& text, const char* option, NumberRange range, Parse parse, double& value,
+                        bool zero_is_default = false) {
   if (text.empty()) return;
   const double v = parse(text, option);
+  if (zero_is_default && v == 0.0) return;
   if (!number_in_range(v, range)) {
     throw InputError(std::string(option) + ": " + number_range_text(range) + " (got '" + text + "')");
   }
@@ -64,7 +67,8 @@ DeadbandOptions deadband_options_from(const DeadbandArguments& o, const GyroConf
     const RateQuantity q = parse_rate(text, option, RateUnit::kDegPerSecond);
     return q.unit == RateUnit::kDegPerSecond ? q.value : q.to_rad_per_s(d.lsb_rate_rad_per_s) * kDegPerRad;
   };
-  parse_table_option(o.table_rate, "--table-rate", kTableRateRange, table_rate_deg_per_s, opt.table_rate_deg_per_s);
+  parse_table_option(o.table_rate, "--table-rate", kTableRateRange, table_rate_deg_per_s, opt.table_rate_deg_per_s,
+                     /*zero_is_default=*/true);
   parse_table_option(o.span, "--span", kSpanRange, parse_angle_deg, opt.span_deg);
   parse_table_option(o.tilt, "--tilt", kTiltRange, parse_angle_deg, opt.tilt_deg);
   if (!o.block.empty()) opt.block_s = parse_duration_s(o.block, "--block");

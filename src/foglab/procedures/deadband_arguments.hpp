@@ -26,7 +26,7 @@ struct DeadbandArguments {
   std::string method = "injected";  // injected | turntable
   SweepArguments sweep;
   std::string true_rate = "0";      // deg/h unless suffixed
-  std::string table_rate;           // deg/s unless suffixed; "": DeadbandOptions' 0.001 deg/s
+  std::string table_rate;           // deg/s unless suffixed; "" or 0: from the gyro (with_defaults)
   std::string span;                 // deg unless suffixed; "" or 0: from the expected band
   std::string tilt;                 // deg unless suffixed; "": 0
   std::string block;                // analysis block length, s unless suffixed ("" = automatic)

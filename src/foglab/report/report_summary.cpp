@@ -64,12 +64,13 @@ void deadband_card(Card& c, const nlohmann::ordered_json& r) {
     c.interval_item("lower edge", "lower_deg_per_h", "deg/h", "lower_bracket_deg_per_h[0]", "lower_bracket_deg_per_h[1]");
     c.interval_item("upper edge", "upper_deg_per_h", "deg/h", "upper_bracket_deg_per_h[0]", "upper_bracket_deg_per_h[1]");
   } else {
-    c.item("lower edge", "lower_deg_per_h", "deg/h", "fit.half_width_sd_deg_per_h");
-    c.item("upper edge", "upper_deg_per_h", "deg/h", "fit.half_width_sd_deg_per_h");
+    c.item("lower edge", "lower_deg_per_h", "deg/h", "lower_sd_deg_per_h");
+    c.item("upper edge", "upper_deg_per_h", "deg/h", "upper_sd_deg_per_h");
   }
-  c.item("half width", "half_width_deg_per_h", "deg/h", "fit.half_width_sd_deg_per_h");
-  c.item("centre", "center_deg_per_h", "deg/h", "fit.bias_sd_deg_per_h");
-  c.item("crosstalk k", "k_estimate", "", "");
+  c.item("half width", "half_width_deg_per_h", "deg/h", "half_width_sd_deg_per_h");
+  c.item("centre", "center_deg_per_h", "deg/h", "center_sd_deg_per_h");
+  c.item("crosstalk k", "k_estimate", "", "k_sd");
+  c.item("loop time constant", "time_constant_s", "s", "time_constant_sd_s");
   c.item("closed form, half width", "theory_half_width_deg_per_h", "deg/h");
   c.item("gyro time", "gyro_time_s", "s");
   if (adaptive) c.item("a linear sweep would take", "linear_sweep_gyro_time_s", "s");
