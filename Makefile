@@ -10,7 +10,8 @@ WERROR ?= OFF
 export CCACHE_BASEDIR := $(CURDIR)
 LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # make sanitize: the whole suite under ASan + UBSan, in its own build folder (docs/reliability.md), at -O1 (the
-# sanitizers' usual level: Eigen-heavy files compile much faster than at -O3). Without the Python package: a pybind
+# sanitizers' usual level: Eigen-heavy files compile much faster than at -O3), without the validation matrix (label
+# `matrix`: minutes of CPU at -O3; make test runs it). Without the Python package: a pybind
 # module under ASan needs libasan preloaded into the interpreter; `make test` runs the Python tests.
 SANITIZE_DIR ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1
@@ -57,7 +58,7 @@ sanitize: deps
 	  $(CMAKE_FLAGS) >/dev/null
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	@cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) -LE matrix
 
 fuzz: deps
 	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DFOGLAB_FUZZ=ON $(LAUNCHER) \

@@ -11,6 +11,8 @@ foglab_add_test(procedures DEPS foglab::procedures)
 foglab_add_test(io DEPS foglab::io)
 # The self-test firmware in the loop (hw/, docs/hardware.md); label hw, with hw/'s RTL and firmware tests.
 foglab_add_test(hw DEPS foglab::procedures LABELS hw)
+# The dead-band validation matrix on gyros other than the paper's (minutes of CPU; left out of make sanitize).
+foglab_add_test(validation DEPS foglab::procedures LABELS matrix)
 foglab_add_test(analysis DEPS foglab::analysis foglab::io foglab::loop nlohmann_json::nlohmann_json)
 if(FOGLAB_BUILD_REPORT)
   foglab_add_test(cli DEPS foglab::cli_lib nlohmann_json::nlohmann_json)
