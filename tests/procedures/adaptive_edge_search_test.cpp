@@ -4,11 +4,15 @@
 #include "foglab/procedures/adaptive_edge_search.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/config/load_config.hpp"
+#include "foglab/core/constants.hpp"
+#include "foglab/core/error.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "test_gyro.hpp"
 
@@ -65,6 +69,52 @@ TEST(AdaptiveEdgeSearch, OnTheSampleEngine) {
   const double t_lock = derive(c).tau_s / c.crosstalk.k;
   EXPECT_NEAR(r.time_constant_s, t_lock, 0.05 * t_lock);
   EXPECT_LT(r.gyro_time_s, 0.1 * 250.0 * t_lock);
+}
+
+// Under white noise (sigma_R = sigma_phi / sqrt(2k) of the locked ramp; the ARW set from it) the step timing of
+// 16-sample chunks cannot see the decay: the search times the loop from the ensemble of a square wave's responses,
+// and its probes exit lock early by about the per-crossing edge scatter k_eff sigma_R / K_s (deadband_plan.hpp).
+// Each edge within the 4 % bracket plus three scatters of the closed form, T = tau/k within 15 % (the ensemble fit's
+// spread over seeds is about 6 %), on a centered and a bipolar gyro, two seeds each.
+void expect_found_with_noise(GyroConfig c, double sigma_r_rad) {
+  const DerivedQuantities d = derive(c);
+  c.noise.arw_deg_per_sqrt_h =
+      sigma_r_rad * std::sqrt(2.0 * c.crosstalk.k * d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
+  const auto band = lock_interval_rate_rad_per_s(c);
+  ASSERT_TRUE(band.has_value());
+  const double half = 0.5 * (band->upper_rad - band->lower_rad);
+  const double scatter = c.crosstalk.k * sigma_r_rad / d.sagnac_scale_s;
+  const double t_lock = d.tau_s / c.crosstalk.k;
+  for (std::int64_t seed : {1, 2}) {
+    SCOPED_TRACE(seed);
+    c.noise.seed = seed;
+    const AdaptiveSearchResult r = run_adaptive_search(c, DeadbandOptions{});
+    EXPECT_NEAR(r.lower_rad_per_s, band->lower_rad, 0.04 * half + 3.0 * scatter);
+    EXPECT_NEAR(r.upper_rad_per_s, band->upper_rad, 0.04 * half + 3.0 * scatter);
+    EXPECT_NEAR(r.time_constant_s, t_lock, 0.15 * t_lock);
+  }
+}
+
+TEST(AdaptiveEdgeSearch, FindsTheEdgesUnderNoise) {
+  expect_found_with_noise(test::linear_gyro(1e-5, RampReset::kCentered, 15), 0.05);
+  GyroConfig b = test::linear_gyro(1e-5, RampReset::kBipolar, 14);
+  b.optics.coil_length_m = 1000.0;
+  b.optics.coil_diameter_m = 0.08;
+  b.loop.output_rate_hz = 1000.0;
+  expect_found_with_noise(b, 0.03);
+}
+
+// Where the output's noise hides the loop's step response even averaged over thousands of square-wave cycles, the
+// search says so in one line instead of timing noise (the paper's gyro at ARW 0.003 deg/sqrt(h): sigma_R = 1.7 rad).
+TEST(AdaptiveEdgeSearch, SaysWhenTheNoiseHidesTheLoop) {
+  GyroConfig c = load_gyro_config(std::string(FOGLAB_SOURCE_DIR) + "/examples/chen2020.toml");
+  c.noise.arw_deg_per_sqrt_h = 0.003;
+  try {
+    (void)run_adaptive_search(c, DeadbandOptions{});
+    FAIL() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hides the loop's step response"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <utility>
 #include <memory>
+#include <string>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/core/error.hpp"
@@ -36,8 +38,13 @@ class Search {
       throw InputError("adaptive search: more than 1e7 s of gyro time without bracketing the edges");
     }
     for (std::int64_t i = 0; i < n; ++i) {
+      const double previous = last_.rate_rad_per_s;
       last_ = engine_.next_output();
       tail_[tail_count_++ % kTail] = last_.rate_rad_per_s;
+      if (i > 0) {
+        diff2_sum_ += (last_.rate_rad_per_s - previous) * (last_.rate_rad_per_s - previous);
+        diff_count_ += 1.0;
+      }
       d.duration_s += period;
       if (last_.resets > 0 && !d.reset) {
         d.reset = true;
@@ -108,6 +115,48 @@ class Search {
   }
   void set_level(double input) { *level_ = input - offset_; }
 
+  // The output's noise per sample over the dwells so far: successive differences, sigma^2 = <d^2> / 2.
+  double output_noise() const { return diff_count_ > 0.0 ? std::sqrt(diff2_sum_ / (2.0 * diff_count_)) : 0.0; }
+
+  // A square wave of the level, centre -+ a, each half held half_s, over `cycles` cycles: the mean over the half
+  // cycles of the output's response u(t) = sign (y(t) - y(end of the half before)) / 2 at each sample t after the
+  // switch, which a locked linear loop makes a exp(-t / T) (the ramp's move to the new fixed point). Stops with
+  // reset = true when the ramp resets (a level outside the band).
+  std::vector<double> square_wave_response(double center, double a, double half_s, int cycles, bool& reset) {
+    const double period = output_period_s();
+    const auto m = static_cast<std::size_t>(std::max(4.0, std::round(half_s / period)));
+    std::vector<double> sum(m, 0.0);
+    if (engine_.time_s() + 2.0 * cycles * half_s > kMaxGyroTime_s) {
+      throw InputError("adaptive search: more than 1e7 s of gyro time without timing the loop");
+    }
+    reset = false;
+    double before = last_.rate_rad_per_s;
+    int halves = 0;
+    for (int h = 0; h < 2 * cycles; ++h) {
+      const double sign = h % 2 == 0 ? 1.0 : -1.0;
+      set_level(center + sign * a);
+      std::vector<double> y(m);
+      for (std::size_t i = 0; i < m; ++i) {
+        last_ = engine_.next_output();
+        y[i] = last_.rate_rad_per_s;
+        if (last_.resets > 0) reset = true;
+      }
+      result.dwells.push_back({center + sign * a, static_cast<double>(m) * period, reset, 0.0, "time constant"});
+      if (reset) return {};
+      // The first half starts from the centre (a step of a, not 2 a): only the later halves count.
+      if (h > 0) {
+        for (std::size_t i = 0; i < m; ++i) sum[i] += sign * (y[i] - before) / 2.0;
+        ++halves;
+      }
+      double tail = 0.0;
+      for (std::size_t i = m - m / 8; i < m; ++i) tail += y[i];
+      before = tail / static_cast<double>(m / 8 > 0 ? m / 8 : 1);
+      if (m / 8 == 0) before = y[m - 1];
+    }
+    for (double& x : sum) x /= std::max(halves, 1);
+    return sum;
+  }
+
   AdaptiveSearchResult result;
 
  private:
@@ -130,13 +179,14 @@ class Search {
   OutputSample last_;
   std::array<double, kTail> tail_{};
   int tail_count_ = 0;
+  double diff2_sum_ = 0.0;
+  double diff_count_ = 0.0;
 };
 
-// The loop's time constant: settle at the centre, step a fifth of the range (up to `hi_end`) and time the output's
+// The loop's time constant (after the dwell at the centre that starts the search): step a fifth of the range (up to `hi_end`) and time the output's
 // decay to 1/e; a smaller step after a reset. Returns {time constant, the step that locked}.
 template <class Engine>
 std::pair<double, double> measure_time_constant(Search<Engine>& s, double center, double hi_end) {
-  s.dwell(center, 50.0 * s.output_period_s(), false, "start at the centre");
   double step = 0.2 * (hi_end - center);
   double t_lock = 0.0;
   double limit = 1e4 * s.output_period_s();
@@ -162,6 +212,59 @@ std::pair<double, double> measure_time_constant(Search<Engine>& s, double center
   return {t_lock, step};
 }
 
+// Under noise: the time constant from the ensemble mean of a square wave's step responses (Search::
+// square_wave_response). The mean response u(t) = a exp(-t / T) + noise of sd sigma_y / sqrt(halves) per sample; T =
+// -1 / slope of ln u against t over the samples where u lies between 0.9 a and max(a / 8, 4 sd). The half period
+// starts at 64 output samples and doubles while T exceeds a sixth of it; the cycles are as many as bring the mean's sd
+// to a / 10. InputError when even 4096 cycles cannot (the noise hides the step: a linear sweep reads this gyro).
+template <class Engine>
+std::pair<double, double> measure_time_constant_noisy(Search<Engine>& s, double center, double hi_end,
+                                                      double sigma_y) {
+  const double period = s.output_period_s();
+  double a = 0.2 * (hi_end - center);
+  double half_s = 64.0 * period;
+  for (int tries = 0; tries < 24; ++tries) {
+    const double ratio = 10.0 * sigma_y / a;
+    const double cycles_needed = std::ceil(0.5 * ratio * ratio);
+    if (cycles_needed > 4096.0) {
+      throw InputError("adaptive search: the output's noise (" +
+                       std::to_string(rad_per_s_to_deg_per_h(sigma_y)) + " deg/h per sample) hides the loop's step "
+                       "response; a linear sweep (--strategy linear) reads this gyro");
+    }
+    bool reset = false;
+    const std::vector<double> u =
+        s.square_wave_response(center, a, half_s, static_cast<int>(std::max(2.0, cycles_needed)), reset);
+    if (reset) {  // a level outside the band: a smaller square wave
+      a *= 0.5;
+      s.dwell(center, 0.5 * half_s, false, "back to the centre");
+      continue;
+    }
+    const double sd = sigma_y / std::sqrt(std::max(1.0, 2.0 * std::max(2.0, cycles_needed) - 1.0));
+    const double floor = std::max(a / 8.0, 4.0 * sd);
+    double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, n = 0.0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      if (u[i] < floor) break;
+      if (u[i] > 0.9 * a) continue;
+      const double t = (static_cast<double>(i) + 0.5) * period;
+      const double l = std::log(u[i]);
+      st += t;
+      sl += l;
+      stt += t * t;
+      stl += t * l;
+      n += 1.0;
+    }
+    const double slope = n >= 3.0 ? (n * stl - st * sl) / (n * stt - st * st) : 0.0;
+    const double t_lock = slope < 0.0 ? -1.0 / slope : 0.0;
+    if (n >= 3.0 && t_lock > 0.0 && t_lock <= half_s / 6.0) return {t_lock, a};
+    if (n < 3.0 && u.size() > 0 && u[std::min<std::size_t>(2, u.size() - 1)] < floor && half_s <= 64.0 * period) {
+      throw InputError("adaptive search: the loop settles within 3 output periods (tau/k < " +
+                       std::to_string(3.0 * period) + " s): raise [loop] output_rate_hz");
+    }
+    half_s *= 2.0;
+  }
+  throw InputError("adaptive search: no lock found near the centre of the search range");
+}
+
 template <class Engine>
 AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o) {
   const DerivedQuantities d = derive(c);
@@ -174,7 +277,14 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
 
   // 1. The time constant.
   // (Plain variables, not structured bindings: the lambdas below capture them, which clang 14 refuses for bindings.)
-  const std::pair<double, double> time_constant = measure_time_constant(s, center, hi_end);
+  // Under noise that the 16-sample chunks of the step timing cannot average (their sd above 5 % of the step: the
+  // noise from the successive differences of the first dwell, whose smooth start adds little to them), the ensemble
+  // of a square wave's responses times the loop instead.
+  s.dwell(center, 50.0 * s.output_period_s(), false, "start at the centre");
+  const double sigma_y = s.output_noise();
+  const bool noisy = sigma_y / 4.0 > 0.05 * 0.2 * (hi_end - center);
+  const std::pair<double, double> time_constant =
+      noisy ? measure_time_constant_noisy(s, center, hi_end, sigma_y) : measure_time_constant(s, center, hi_end);
   const double t_lock = time_constant.first;
   const double step = time_constant.second;
   s.result.time_constant_s = t_lock;
