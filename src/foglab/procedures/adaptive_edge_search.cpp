@@ -4,15 +4,19 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "foglab/config/derived.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/loop/sample_engine.hpp"
+#include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/stimulus/held_rate.hpp"
 
 namespace foglab {
@@ -212,57 +216,81 @@ std::pair<double, double> measure_time_constant(Search<Engine>& s, double center
   return {t_lock, step};
 }
 
+// T = -1 / slope of ln u against t over the samples of the mean response u where it lies between 0.9 a and
+// `floor`; 0 when fewer than 3 samples do or u does not decay.
+double decay_fit(const std::vector<double>& u, double a, double floor, double period) {
+  double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, n = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (u[i] < floor) break;
+    if (u[i] > 0.9 * a) continue;
+    const double t = (static_cast<double>(i) + 0.5) * period;
+    const double l = std::log(u[i]);
+    st += t;
+    sl += l;
+    stt += t * t;
+    stl += t * l;
+    n += 1.0;
+  }
+  const double slope = n >= 3.0 ? (n * stl - st * sl) / (n * stt - st * st) : 0.0;
+  return slope < 0.0 ? -1.0 / slope : 0.0;
+}
+
 // Under noise: the time constant from the ensemble mean of a square wave's step responses (Search::
-// square_wave_response). The mean response u(t) = a exp(-t / T) + noise of sd sigma_y / sqrt(halves) per sample; T =
-// -1 / slope of ln u against t over the samples where u lies between 0.9 a and max(a / 8, 4 sd). The half period
-// starts at 64 output samples and doubles while T exceeds a sixth of it; the cycles are as many as bring the mean's sd
-// to a / 10. InputError when even 4096 cycles cannot (the noise hides the step: a linear sweep reads this gyro).
+// square_wave_response): u(t) = a exp(-t / T) + noise of sd sigma_y / sqrt(2 n - 1) per sample over n cycles, fitted
+// between 0.9 a and max(a / 8, 4 sd) (decay_fit). n makes that floor at most a / 3 (n = (12 sigma_y / a)^2 / 2),
+// and the half period doubles from 64 output samples until T is below a sixth of it. The gyro time is bounded by
+// `budget_s` (10 linear sweeps of deadband's default, 250 tau/k each, from the closed form's T = expected_t_s, which
+// also foresees the doubling's cost): a timing that would pass it is refused in one line before it runs, as is a
+// noise that needs more than 4096 cycles.
 template <class Engine>
 std::pair<double, double> measure_time_constant_noisy(Search<Engine>& s, double center, double hi_end,
-                                                      double sigma_y) {
+                                                      double sigma_y, double expected_t_s, double budget_s) {
   const double period = s.output_period_s();
   double a = 0.2 * (hi_end - center);
   double half_s = 64.0 * period;
+  const double start_s = s.time_s();
+  const auto refuse = [&](const std::string& why) {
+    return InputError(fmt::format("adaptive search: the output's noise ({:.3g} deg/h per sample) hides the loop's step "
+                                  "response ({}): a linear sweep (--strategy linear) reads this gyro",
+                                  rad_per_s_to_deg_per_h(sigma_y), why));
+  };
   for (int tries = 0; tries < 24; ++tries) {
-    const double ratio = 10.0 * sigma_y / a;
-    const double cycles_needed = std::ceil(0.5 * ratio * ratio);
-    if (cycles_needed > 4096.0) {
-      throw InputError("adaptive search: the output's noise (" +
-                       std::to_string(rad_per_s_to_deg_per_h(sigma_y)) + " deg/h per sample) hides the loop's step "
-                       "response; a linear sweep (--strategy linear) reads this gyro");
+    const double ratio = 12.0 * sigma_y / a;
+    const double cycles = std::max(2.0, std::ceil(0.5 * (ratio * ratio + 1.0)));
+    if (cycles > 4096.0) throw refuse(fmt::format("{:.0f} square-wave cycles would be needed", cycles));
+    // The doubling's whole cost, foreseen from the closed form's T: the half period reaches 6 T, and the tries before
+    // it sum to about as much again.
+    double final_half_s = half_s;
+    while (final_half_s < 6.0 * expected_t_s) final_half_s *= 2.0;
+    const double foreseen_s = s.time_s() - start_s + 2.0 * cycles * (2.0 * final_half_s - half_s);
+    if (foreseen_s > budget_s || s.time_s() - start_s + 2.0 * cycles * half_s > budget_s) {
+      throw refuse(fmt::format("about {:.3g} s of gyro time to time it, more than {:.3g} s, 10 linear sweeps",
+                               std::max(foreseen_s, 2.0 * cycles * half_s), budget_s));
     }
     bool reset = false;
-    const std::vector<double> u =
-        s.square_wave_response(center, a, half_s, static_cast<int>(std::max(2.0, cycles_needed)), reset);
+    const std::vector<double> u = s.square_wave_response(center, a, half_s, static_cast<int>(cycles), reset);
     if (reset) {  // a level outside the band: a smaller square wave
       a *= 0.5;
       s.dwell(center, 0.5 * half_s, false, "back to the centre");
       continue;
     }
-    const double sd = sigma_y / std::sqrt(std::max(1.0, 2.0 * std::max(2.0, cycles_needed) - 1.0));
-    const double floor = std::max(a / 8.0, 4.0 * sd);
-    double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, n = 0.0;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      if (u[i] < floor) break;
-      if (u[i] > 0.9 * a) continue;
-      const double t = (static_cast<double>(i) + 0.5) * period;
-      const double l = std::log(u[i]);
-      st += t;
-      sl += l;
-      stt += t * t;
-      stl += t * l;
-      n += 1.0;
-    }
-    const double slope = n >= 3.0 ? (n * stl - st * sl) / (n * stt - st * st) : 0.0;
-    const double t_lock = slope < 0.0 ? -1.0 / slope : 0.0;
-    if (n >= 3.0 && t_lock > 0.0 && t_lock <= half_s / 6.0) return {t_lock, a};
-    if (n < 3.0 && u.size() > 0 && u[std::min<std::size_t>(2, u.size() - 1)] < floor && half_s <= 64.0 * period) {
+    const double floor = std::max(a / 8.0, 4.0 * sigma_y / std::sqrt(2.0 * cycles - 1.0));
+    const double t = decay_fit(u, a, floor, period);
+    if (t > 0.0 && t <= half_s / 6.0) return {t, a};
+    if (t == 0.0 && half_s <= 64.0 * period && u.size() > 2 && u[2] < floor) {
       throw InputError("adaptive search: the loop settles within 3 output periods (tau/k < " +
                        std::to_string(3.0 * period) + " s): raise [loop] output_rate_hz");
     }
     half_s *= 2.0;
   }
   throw InputError("adaptive search: no lock found near the centre of the search range");
+}
+
+// The closed form's T = tau / k_eff, which bounds what the noisy timing may cost (4e3 s without a closed form: a
+// budget of 1e7 s).
+double expected_time_constant_s(const GyroConfig& c) {
+  const std::optional<BandModel> band = band_model(c);
+  return band ? band->time_constant_s : 4e3;
 }
 
 template <class Engine>
@@ -284,7 +312,9 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
   const double sigma_y = s.output_noise();
   const bool noisy = sigma_y / 4.0 > 0.05 * 0.2 * (hi_end - center);
   const std::pair<double, double> time_constant =
-      noisy ? measure_time_constant_noisy(s, center, hi_end, sigma_y) : measure_time_constant(s, center, hi_end);
+      noisy ? measure_time_constant_noisy(s, center, hi_end, sigma_y, expected_time_constant_s(c),
+                                          10.0 * 250.0 * expected_time_constant_s(c))
+            : measure_time_constant(s, center, hi_end);
   const double t_lock = time_constant.first;
   const double step = time_constant.second;
   s.result.time_constant_s = t_lock;
