@@ -182,6 +182,68 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
   }
 }
 
+// Whether the fit is a measurement (r.fit_ok, else r.fit_failure says why), with the half width's sd: the fit's
+// edges inside the swept input, finite uncertainties, residuals no larger than the record's noise allows; whatever
+// it did, the numbers written stay finite.
+void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
+  r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
+             model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
+  if (r.fit_ok) {  // a band the sweep did not cross is no measurement
+    const auto [mn, mx] = std::minmax_element(r.record.input_rad_per_s.begin(), r.record.input_rad_per_s.end());
+    r.fit_ok = r.fit_lower_rad_per_s >= *mn && r.fit_upper_rad_per_s <= *mx;
+  }
+  if (r.fit_ok) {
+    double lo_p = 0.0;
+    double hi_p = 0.0;
+    model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
+    r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
+    if (r.fit_model == FitModel::kNoiseAware) {
+      // The exit from lock (and, as a stand-in of the same physics, the entry) comes at a random time with the
+      // standard deviation sigma_t of the density model's first-reset time; either moves the edge the fit reads by
+      // S sigma_t, and the half width and centre by S sigma_t / sqrt 2 each. The residuals of one record cannot show
+      // this, so it is added to the fit's own uncertainty.
+      const double sigma_t = model.first_reset_time_sd_s(r.record, r.fit.window.first, r.fit.window.last,
+                                                         r.fit.window.initial_ramp_rad, r.fit.params,
+                                                         (r.raw.core_first + r.raw.core_last) / 2);
+      const double timing = std::abs(r.raw.sweep_rate_rad_per_s2) * sigma_t / std::sqrt(2.0);
+      r.exit_time_sd_s = sigma_t;
+      r.fit_half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, timing);
+      r.fit.bias_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, timing);
+    }
+    // An uncertainty that is not a number is no estimate: the model-free reading stands instead.
+    if (!std::isfinite(r.fit_half_width_sd_rad_per_s) || !std::isfinite(r.fit.bias_sd_rad_per_s)) {
+      r.fit_failure = "its uncertainty is not finite (a degenerate covariance)";
+    }
+  }
+  // A fit describes the record only if what it leaves is the record's noise: a residual rms beyond
+  // kMaxResidualToNoise block-noise sigmas (zero_output.hpp's MAD of successive differences, blind to a misfit's
+  // slow structure) and beyond kMaxResidualToHalfWidth of the band is a model that missed, whatever its covariance
+  // says. (The second bound: the swept model is the phase loop's; the sample engine's gain loop and ADC leave about
+  // 6 % of h in residuals around fits that read the band to 1 %.)
+  const double fit_half = 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s);
+  if (r.fit_ok && r.fit_failure.empty() &&
+      r.fit.residual_rms_rad_per_s > std::max(kMaxResidualToNoise * r.raw.noise_rad_per_s,
+                                              kMaxResidualToHalfWidth * fit_half)) {
+    r.fit_failure = fmt::format("its residual rms ({:.3g} deg/h) is {:.1f} times the record's block noise ({:.3g} "
+                                "deg/h) and {:.0f} % of the half width: the model does not describe the record",
+                                rad_per_s_to_deg_per_h(r.fit.residual_rms_rad_per_s),
+                                r.fit.residual_rms_rad_per_s / r.raw.noise_rad_per_s,
+                                rad_per_s_to_deg_per_h(r.raw.noise_rad_per_s),
+                                100.0 * r.fit.residual_rms_rad_per_s / fit_half);
+  }
+  if (!r.fit_failure.empty()) r.fit_ok = false;
+  // What is written stays finite whatever the fit did (the JSON refuses NaN): a failed fit's numbers are its own.
+  for (double* x : {&r.fit.scale_sd, &r.fit.bias_sd_rad_per_s, &r.fit_half_width_sd_rad_per_s, &r.fit.params.scale,
+                    &r.fit.params.bias_rad_per_s, &r.fit_lower_rad_per_s, &r.fit_upper_rad_per_s,
+                    &r.fit.residual_rms_rad_per_s, &r.exit_time_sd_s, &r.fit.window.initial_ramp_rad}) {
+    if (!std::isfinite(*x)) {
+      *x = 0.0;
+      if (r.fit_failure.empty()) r.fit_failure = "a fitted value is not finite";
+      r.fit_ok = false;
+    }
+  }
+}
+
 }  // namespace
 
 // Runs the engine over the sweep and keeps block means of input (true + nominal injected) and output.
@@ -308,62 +370,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // The ARW the record's noise shows: sigma_phi = sqrt(2 D tau) per transit time, N = sigma_phi sqrt(tau) / K_s.
   r.arw_estimate_deg_per_sqrt_h =
       std::sqrt(2.0 * r.diffusion_rad2_per_s * d.tau_s) * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
-  r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
-             model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
-  if (r.fit_ok) {  // a band the sweep did not cross is no measurement
-    const auto [mn, mx] = std::minmax_element(r.record.input_rad_per_s.begin(), r.record.input_rad_per_s.end());
-    r.fit_ok = r.fit_lower_rad_per_s >= *mn && r.fit_upper_rad_per_s <= *mx;
-  }
-  if (r.fit_ok) {
-    double lo_p = 0.0;
-    double hi_p = 0.0;
-    model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
-    r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
-    if (r.fit_model == FitModel::kNoiseAware) {
-      // The exit from lock (and, as a stand-in of the same physics, the entry) comes at a random time with the
-      // standard deviation sigma_t of the density model's first-reset time; either moves the edge the fit reads by
-      // S sigma_t, and the half width and centre by S sigma_t / sqrt 2 each. The residuals of one record cannot show
-      // this, so it is added to the fit's own uncertainty.
-      const double sigma_t = model.first_reset_time_sd_s(r.record, r.fit.window.first, r.fit.window.last,
-                                                         r.fit.window.initial_ramp_rad, r.fit.params,
-                                                         (r.raw.core_first + r.raw.core_last) / 2);
-      const double timing = std::abs(r.raw.sweep_rate_rad_per_s2) * sigma_t / std::sqrt(2.0);
-      r.exit_time_sd_s = sigma_t;
-      r.fit_half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, timing);
-      r.fit.bias_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, timing);
-    }
-    // An uncertainty that is not a number is no estimate: the model-free reading stands instead.
-    if (!std::isfinite(r.fit_half_width_sd_rad_per_s) || !std::isfinite(r.fit.bias_sd_rad_per_s)) {
-      r.fit_failure = "its uncertainty is not finite (a degenerate covariance)";
-    }
-  }
-  // A fit describes the record only if what it leaves is the record's noise: a residual rms beyond
-  // kMaxResidualToNoise block-noise sigmas (zero_output.hpp's MAD of successive differences, blind to a misfit's
-  // slow structure) and beyond kMaxResidualToHalfWidth of the band is a model that missed, whatever its covariance
-  // says. (The second bound: the swept model is the phase loop's; the sample engine's gain loop and ADC leave about
-  // 6 % of h in residuals around fits that read the band to 1 %.)
-  const double fit_half = 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s);
-  if (r.fit_ok && r.fit_failure.empty() &&
-      r.fit.residual_rms_rad_per_s > std::max(kMaxResidualToNoise * r.raw.noise_rad_per_s,
-                                              kMaxResidualToHalfWidth * fit_half)) {
-    r.fit_failure = fmt::format("its residual rms ({:.3g} deg/h) is {:.1f} times the record's block noise ({:.3g} "
-                                "deg/h) and {:.0f} % of the half width: the model does not describe the record",
-                                rad_per_s_to_deg_per_h(r.fit.residual_rms_rad_per_s),
-                                r.fit.residual_rms_rad_per_s / r.raw.noise_rad_per_s,
-                                rad_per_s_to_deg_per_h(r.raw.noise_rad_per_s),
-                                100.0 * r.fit.residual_rms_rad_per_s / fit_half);
-  }
-  if (!r.fit_failure.empty()) r.fit_ok = false;
-  // What is written stays finite whatever the fit did (the JSON refuses NaN): a failed fit's numbers are its own.
-  for (double* x : {&r.fit.scale_sd, &r.fit.bias_sd_rad_per_s, &r.fit_half_width_sd_rad_per_s, &r.fit.params.scale,
-                    &r.fit.params.bias_rad_per_s, &r.fit_lower_rad_per_s, &r.fit_upper_rad_per_s,
-                    &r.fit.residual_rms_rad_per_s, &r.exit_time_sd_s, &r.fit.window.initial_ramp_rad}) {
-    if (!std::isfinite(*x)) {
-      *x = 0.0;
-      if (r.fit_failure.empty()) r.fit_failure = "a fitted value is not finite";
-      r.fit_ok = false;
-    }
-  }
+  judge_fit(r, model);
   if (r.fit_ok) {
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
     r.upper_rad_per_s = r.fit_upper_rad_per_s;
