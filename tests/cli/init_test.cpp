@@ -1,9 +1,10 @@
 // `foglab init`: the file it writes holds every key of every section (from the visitors), reads back to its preset
 // (chen2020: exactly examples/chen2020.toml's gyro), is refused over an existing file without --force; `info` marks
 // the values a file leaves at their defaults.
+#include <algorithm>
 #include <fstream>
-#include <regex>
 #include <string>
+#include <string_view>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -40,10 +41,21 @@ TEST_F(Init, EveryKeyIsWrittenWithItsMeaning) {
     foglab::GyroConfig c;
     c.for_each_section([&](auto& section) {
       auto check = [&](std::string_view key, auto&, const foglab::FieldInfo& info) {
-        // "key = value   # unit; doc; ...": once, as a line or a commented-out line.
-        const std::regex line("(^|\n)(# )?" + std::string(key) + " = [^\n]*# [^\n]*" +
-                              std::regex_replace(std::string(info.doc), std::regex(R"([\\^$.|?*+()\[\]{}])"), R"(\$&)"));
-        EXPECT_TRUE(std::regex_search(text, line)) << key;
+        // "key = value   # unit; doc; ...": as a line or a commented-out line, the doc after the value's '#'.
+        // (Plain string search: std::regex trips GCC 12's -Wmaybe-uninitialized at -O1, in the sanitizer build.)
+        bool found = false;
+        std::size_t start = 0;
+        while (!found && start < text.size()) {
+          const std::size_t end = std::min(text.find('\n', start), text.size());
+          std::string_view l(text.data() + start, end - start);
+          if (l.rfind("# ", 0) == 0) l.remove_prefix(2);
+          const std::string head = std::string(key) + " = ";
+          const std::size_t hash = l.find("# ");
+          found = l.rfind(head, 0) == 0 && hash != std::string_view::npos &&
+                  l.find(info.doc, hash) != std::string_view::npos;
+          start = end + 1;
+        }
+        EXPECT_TRUE(found) << key;
       };
       section.visit(check);
     });

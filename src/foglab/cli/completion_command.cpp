@@ -69,7 +69,8 @@ Command register_completion(CLI::App& root) {
   auto shell = std::make_shared<std::string>();
   CLI::App* app = root.add_subcommand("completion", "print a shell completion script: foglab completion bash");
   app->add_option("shell", *shell, "the shell")->required()->check(CLI::IsMember({"bash"}));
-  return {app, [&root] {
+  // The lambda keeps `shell` alive: CLI11 writes the parsed value through the reference given to add_option.
+  return {app, [&root, shell] {
             std::cout << bash_completion(root);
             return 0;
           }};
