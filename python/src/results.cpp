@@ -88,6 +88,7 @@ void SimulateTrace::reserve(std::size_t n) {
   for (auto* v : {&time_s, &rate_rad_per_s, &input_rad_per_s, &injected_rad_per_s, &ramp_phase_rad}) v->reserve(n);
   resets.reserve(n);
   net_resets.reserve(n);
+  wraps.reserve(n);
 }
 
 void SimulateTrace::add(const OutputSample& s) {
@@ -98,11 +99,14 @@ void SimulateTrace::add(const OutputSample& s) {
   ramp_phase_rad.push_back(s.ramp_phase_rad);
   resets.push_back(s.resets);
   net_resets.push_back(s.net_resets);
+  wraps.push_back(s.wraps);
 }
 
 OutputSample SimulateTrace::at(std::size_t i) const {
-  return {time_s[i], rate_rad_per_s[i], input_rad_per_s[i], injected_rad_per_s[i], ramp_phase_rad[i], resets[i],
-          net_resets[i]};
+  OutputSample s{time_s[i], rate_rad_per_s[i], input_rad_per_s[i], injected_rad_per_s[i], ramp_phase_rad[i],
+                 resets[i], net_resets[i]};
+  s.wraps = wraps[i];
+  return s;
 }
 
 py::object json_to_py(const nlohmann::ordered_json& j) {
@@ -136,6 +140,7 @@ void bind_results(py::module_& m) {
             d["ramp_phase_rad"] = view(t.ramp_phase_rad, self);
             d["resets"] = view(t.resets, self);
             d["net_resets"] = view(t.net_resets, self);
+            d["wraps"] = view(t.wraps, self);
             return py::object(std::move(d));
           },
           "The output samples (time_s, rate_rad_per_s, input_rad_per_s, injected_rad_per_s, ramp_phase_rad, resets, "

@@ -36,7 +36,7 @@ namespace py = pybind11;
 // The output samples of a constant-rate run, column by column (loop/output_period.hpp OutputSample).
 struct SimulateTrace {
   std::vector<double> time_s, rate_rad_per_s, input_rad_per_s, injected_rad_per_s, ramp_phase_rad;
-  std::vector<std::int64_t> resets, net_resets;
+  std::vector<std::int64_t> resets, net_resets, wraps;
   void reserve(std::size_t n);
   void add(const OutputSample& s);
   OutputSample at(std::size_t i) const;

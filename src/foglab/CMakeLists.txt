@@ -4,6 +4,7 @@ foglab_add_layer(core SOURCES core/error.cpp core/safe_text.cpp core/input_file.
 foglab_add_layer(config SOURCES config/load_config.cpp config/config_toml.cpp config/crosstalk_table_csv.cpp config/derived.cpp config/board_config.cpp
                  DEPS foglab::core tomlplusplus::tomlplusplus fmt::fmt)
 foglab_add_layer(plant SOURCES plant/crosstalk.cpp plant/crosstalk_code_table.cpp plant/detector_noise.cpp
+                 plant/circuit_equivalent.cpp
                  DEPS foglab::config)
 foglab_add_layer(stimulus SOURCES stimulus/rate_profile.cpp DEPS foglab::core)
 foglab_add_layer(loop SOURCES loop/phase_engine.cpp loop/lock_theory.cpp loop/sample_engine.cpp
@@ -24,7 +25,7 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/board_run.cpp procedures/gyro_info.cpp procedures/rate_log.cpp procedures/allan_log.cpp
                  procedures/run_time_estimate.cpp procedures/rate_arguments.cpp procedures/deadband_arguments.cpp
                  procedures/deadband_plan.cpp procedures/firmware_selftest.cpp ${PROJECT_SOURCE_DIR}/hw/firmware/fog_selftest.c
-                 procedures/command_arguments.cpp
+                 procedures/command_arguments.cpp procedures/drive_injector_warning.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # The self-test firmware (hw/firmware, C11) runs in the loop of procedures/firmware_selftest.cpp as it is.
 target_include_directories(foglab_procedures PRIVATE ${PROJECT_SOURCE_DIR}/hw/firmware)

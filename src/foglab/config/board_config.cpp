@@ -242,6 +242,11 @@ BoardConfig parse_board_config(std::string_view toml_text, const std::string& fi
                                        who + " sets [injector] crosstalk_k: on the board the injecting DAC's "
                                              "crosstalk is matrix_k's term"));
     }
+    if (a.injector.dac_range != InjectorDacRange::kUnipolar) {
+      throw InputError(located_message(file, line_of(*axes), "axes",
+                                       who + " sets [injector] dac_range: on the board the injecting DAC is an "
+                                             "axis DAC, its code range the axis's ramp"));
+    }
     if (a.suppression.method != SuppressionMethod::kNone) {
       throw InputError(located_message(file, line_of(*axes), "axes",
                                        who + " sets [suppression] method = \"" +

@@ -22,6 +22,7 @@ enum class DacWrap { kRamp, kTotal };
 enum class Modulation { kSquare, kFourState, kRandomWalk };
 enum class SuppressionMethod { kNone, kRandomWalkModulation, kPhaseJumps, kZeroMean2Pi, kRandomDither };
 enum class DitherKind { kRandom, kPeriodic };
+enum class InjectorDacRange { kUnipolar, kOffsetBinary };
 
 inline constexpr std::array kRampResetNames{std::pair{std::string_view("wrap"), RampReset::kWrap},
                                             std::pair{std::string_view("centered"), RampReset::kCentered},
@@ -55,7 +56,11 @@ constexpr EnumNames<CrosstalkSource> enum_names(CrosstalkSource) { return kCross
 constexpr EnumNames<DacWrap> enum_names(DacWrap) { return kDacWrapNames; }
 constexpr EnumNames<Modulation> enum_names(Modulation) { return kModulationNames; }
 constexpr EnumNames<SuppressionMethod> enum_names(SuppressionMethod) { return kSuppressionMethodNames; }
+inline constexpr std::array kInjectorDacRangeNames{
+    std::pair{std::string_view("unipolar"), InjectorDacRange::kUnipolar},
+    std::pair{std::string_view("offset-binary"), InjectorDacRange::kOffsetBinary}};
 constexpr EnumNames<DitherKind> enum_names(DitherKind) { return kDitherKindNames; }
+constexpr EnumNames<InjectorDacRange> enum_names(InjectorDacRange) { return kInjectorDacRangeNames; }
 
 struct OpticsParams {
   static constexpr std::string_view kSection = "optics";
@@ -108,7 +113,8 @@ struct CrosstalkParams {
   template <class V>
   void visit(V& v) {
     v("model", model, {.doc = "none | linear | sine | table | circuit"});
-    v("k", k, {.doc = "linear: e = k R", .unit = "rad/rad", .min = 0.0, .max = 0.05});
+    v("k", k, {.doc = "linear: e = k R, either sign (k < 0 locks across a wrap, never on a bipolar ramp)",
+               .unit = "rad/rad", .min = -0.05, .max = 0.05});
     v("amplitude_rad", amplitude_rad, {.doc = "sine: e = A sin(R + theta)", .unit = "rad", .min = 0.0, .max = 0.5});
     v("phase_rad", phase_rad, {.doc = "sine: theta", .unit = "rad", .min = -100.0, .max = 100.0});
     v("table", table, {.doc = "table: CSV ramp_phase_rad,error_rad over one ramp period", .is_path = true});
@@ -234,12 +240,16 @@ struct SampleParams {
 // The simulated-rate injector (the seed paper's generator board, PHYSICS.md section 8) and the adder (eq. 9) that
 // sums its DAC into the Y-waveguide drive. Its DAC has the gyro's ramp_bits. The injected phase step per tau is
 // step LSB g with g = (1 + gain_error)(1 + adder_mismatch): its 2 pi wrap is exactly 2 pi only for g = 1.
+// dac_range is how its DAC turns the code j in [0, 2^N) into a phase: unipolar j LSB in [0, 2 pi) (mean pi while
+// the code wraps), offset-binary (j - 2^(N-1)) LSB in [-pi, pi) (mid-scale code = 0 V, mean 0). The code sequence
+// is the same (hw/rtl emits j either way); only crosstalk from the summed drive sees the difference.
 struct InjectorParams {
   static constexpr std::string_view kSection = "injector";
   double gain_error = 0.0;
   double adder_mismatch = 0.0;
   bool track_vpi = true;
   double crosstalk_k = 0.0;
+  InjectorDacRange dac_range = InjectorDacRange::kUnipolar;
 
   template <class V>
   void visit(V& v) {
@@ -252,6 +262,8 @@ struct InjectorParams {
     v("crosstalk_k", crosstalk_k,
       {.doc = "crosstalk of the injector's own DAC: e += k_inj R_inj", .unit = "rad/rad", .min = -0.05,
        .max = 0.05});
+    v("dac_range", dac_range,
+      {.doc = "unipolar: code j gives phase j LSB in [0, 2 pi) | offset-binary: (j - 2^(N-1)) LSB in [-pi, pi)"});
   }
 };
 

@@ -146,11 +146,11 @@ std::int64_t BoardEngine::demodulate(std::size_t i, L& loop) {
     d += st.error_units;
     Axis& src = axes_[static_cast<std::size_t>(source_axis_)];
     if (drive_crosstalk_) {
-      xt_code += st.code;
+      xt_code += st.level;
       a.visible_code = xt_code;
       src.visible_code = 0;
     } else {
-      src.visible_code = st.code;
+      src.visible_code = st.level;
     }
   }
   if (a.self->active) d += a.self->units[static_cast<std::size_t>(xt_code + a.self->offset)];
@@ -176,7 +176,7 @@ void BoardEngine::update(std::size_t i, std::int64_t d, L& loop) noexcept {
   }
   const LoopUpdate u = loop.update(d);
   a.net_resets += u.jump;
-  a.total_resets += (u.jump != 0);
+  a.total_resets += (u.period != 0);
   a.period.add(u);
   a.period.steps += 1;
   a.period.sum_input_rad_per_s += a.rate[k];

@@ -1,7 +1,9 @@
 // Decimation of the loop into output samples, shared by both engines. Over an output period of M transit times the
 // gyro reports the mean feedback step as a rate, Omega_out = -(sum of s) / (M K_s) (the net ramp travel over the
 // period), stamped at the period's centre, with the mean true input, the nominal injected rate (injector steps x
-// Omega_LSB / M), the ramp at the period's end and the resets counted during it. sum_units is the period's sum of
+// Omega_LSB / M), the ramp at the period's end and the resets counted during it: ramp periods (loop/ramp.hpp's
+// period(), what a reset counter reports) and every 2 pi jump of the ramp register (wraps, chatter included).
+// sum_units is the period's sum of
 // feedback steps as the FPGA holds it (register units, 2 pi = 2^48), the integer a gyro's processor reads (saturated
 // to int64: |s| <= 2^47, so exact for periods of up to 2^16 transit times).
 #pragma once
@@ -19,15 +21,18 @@ struct OutputSample {
   double input_rad_per_s = 0.0;     // mean true input rate (applied + earth) over the period
   double injected_rad_per_s = 0.0;  // mean nominal injected rate: injector steps x Omega_LSB / steps
   double ramp_phase_rad = 0.0;      // R at the end of the period
-  std::int64_t resets = 0;          // 2 pi resets during the period
-  std::int64_t net_resets = 0;      // the same with sign (+1: ramp dropped by 2 pi)
+  std::int64_t resets = 0;          // ramp periods completed during the period (chatter across a wrap not counted)
+  std::int64_t net_resets = 0;      // the jumps with sign (+1: ramp dropped by 2 pi)
   std::int64_t sum_units = 0;       // sum of the feedback steps s over the period (register units)
+  std::int64_t wraps = 0;           // every 2 pi jump of the ramp register, chatter included
 };
 
-// What one loop step did: its feedback step s_{n+1} (register units) and the ramp's reset (+1, -1 or 0).
+// What one loop step did: its feedback step s_{n+1} (register units), the ramp's 2 pi jump (+1, -1 or 0) and the
+// ramp period that jump completed (RampAccumulator::period: the jump, or 0 for chatter across the wrap).
 struct LoopUpdate {
   std::int64_t s = 0;
   std::int64_t jump = 0;
+  std::int64_t period = 0;
 };
 
 // The sums an output period takes from the loop, over a block of at most 2^11 steps: |s| <= pi = 2^47 (the rate
@@ -35,10 +40,12 @@ struct LoopUpdate {
 struct LoopTally {
   std::int64_t sum_s = 0;
   std::int64_t resets = 0;
+  std::int64_t wraps = 0;
   std::int64_t net_resets = 0;
   void add(LoopUpdate u) noexcept {
     sum_s += u.s;
-    resets += (u.jump != 0);
+    resets += (u.period != 0);
+    wraps += (u.jump != 0);
     net_resets += u.jump;
   }
 };
@@ -48,6 +55,7 @@ struct OutputPeriod final {
   int128 sum_s = 0;  // register units
   double sum_input_rad_per_s = 0.0;
   std::int64_t resets = 0;
+  std::int64_t wraps = 0;
   std::int64_t net_resets = 0;
   std::int64_t injected_steps = 0;  // DAC LSB
 
@@ -55,11 +63,13 @@ struct OutputPeriod final {
   void add(const LoopTally& t) noexcept {
     sum_s += t.sum_s;
     resets += t.resets;
+    wraps += t.wraps;
     net_resets += t.net_resets;
   }
   void add(LoopUpdate u) noexcept {
     sum_s += u.s;
-    resets += (u.jump != 0);
+    resets += (u.period != 0);
+    wraps += (u.jump != 0);
     net_resets += u.jump;
   }
 
@@ -76,6 +86,7 @@ struct OutputPeriod final {
     out.injected_rad_per_s = static_cast<double>(injected_steps) * d.lsb_rate_rad_per_s / n;
     out.ramp_phase_rad = ramp_phase_rad;
     out.resets = resets;
+    out.wraps = wraps;
     out.net_resets = net_resets;
     constexpr int128 kMax = INT64_MAX;
     out.sum_units = static_cast<std::int64_t>(sum_s > kMax ? kMax : (sum_s < -kMax ? -kMax : sum_s));

@@ -77,7 +77,8 @@ PhaseEngine::PhaseEngine(const GyroConfig& config, RateSourcePtr applied_rate, P
       injected_(options.injected_rate),
       injector_({.dac_bits = config.loop.ramp_bits,
                  .gain = (1.0 + config.injector.gain_error) * (1.0 + config.injector.adder_mismatch),
-                 .crosstalk_k = config.injector.crosstalk_k}),
+                 .crosstalk_k = config.injector.crosstalk_k,
+                 .offset_binary = config.injector.dac_range == InjectorDacRange::kOffsetBinary}),
       drive_crosstalk_(injected_ != nullptr && config.crosstalk.source == CrosstalkSource::kDrive),
       suppression_{
           .kind = suppression_kind(config),
@@ -156,7 +157,7 @@ void PhaseEngine::kernel(Loop& loop_state, Drive drive, std::int64_t count) noex
       const InjectorPath::Step st = injector.step();
       injected_steps += st.step_lsb;
       d += st.error_units;
-      if (drive_xt) xt_code += st.code;
+      if (drive_xt) xt_code += st.level;
     }
     if constexpr (kCrosstalk) d += table[xt_code];
     d = suppress.error(d);
@@ -172,6 +173,7 @@ void PhaseEngine::kernel(Loop& loop_state, Drive drive, std::int64_t count) noex
   }
   period_.add(tally);
   total_resets_ += tally.resets;
+  total_wraps_ += tally.wraps;
   net_resets_ += tally.net_resets;
 }
 

@@ -70,7 +70,8 @@ class PhaseEngine {
   // The ramp without its resets and suppression moves: R + 2 pi (net resets) - (jumps and dither added to R), the
   // integrated feedback phase (sum of s) since the start.
   double unwrapped_ramp_rad() const;
-  std::int64_t total_resets() const { return total_resets_; }
+  std::int64_t total_resets() const { return total_resets_; }  // ramp periods (loop/ramp.hpp)
+  std::int64_t total_wraps() const { return total_wraps_; }    // every 2 pi jump, chatter included
   std::int64_t net_resets() const { return net_resets_; }
 
  private:
@@ -100,6 +101,7 @@ class PhaseEngine {
 
   std::int64_t step_ = 0;
   std::int64_t total_resets_ = 0;
+  std::int64_t total_wraps_ = 0;
   std::int64_t net_resets_ = 0;
 
   OutputPeriod period_;  // the current output period

@@ -30,7 +30,8 @@ struct PhaseLoop final {
   std::int64_t dac_step(std::int64_t code) noexcept { return dac.step(code); }
   LoopUpdate update(std::int64_t error_units, std::int64_t move_units = 0) noexcept {
     const std::int64_t s = integrator.step(error_units);
-    return {s, ramp.step(s + move_units)};
+    const std::int64_t jump = ramp.step(s + move_units);
+    return {s, jump, ramp.period(jump)};
   }
 
   RampAccumulator<A> ramp;

@@ -6,6 +6,16 @@
 // step() returns the reset made by this step: +1 (R dropped by 2 pi), -1 (R rose by 2 pi) or 0; |s| < 2 pi.
 // The DAC takes the top bits: code = floor(R / LSB) with LSB = 2 pi / 2^N, so the code spans [0, 2^N) (wrap),
 // [-2^(N-1), 2^(N-1)) (centered) or [-2^N, 2^N) (bipolar, N + 1 DAC bits). code_offset() maps it to [0, code_count()).
+//
+// Ramp periods (period()): what the gyro's reset counter reports. On wrap and centered ramps R can chatter across
+// the wrap point (the 0/1-LSB dither of a sub-LSB rate, or the locked state of a negative k), each crossing a 2 pi
+// jump of the register; a counter of register carries would read that chatter as thousands of resets. So a jump
+// counts as a period only when the ramp has been in the half of its range away from the wrap point since the last
+// counted one: a one-bit hysteresis, "armed" when R lies in [pi/2, 3 pi/2) (wrap) or [-pi/2, pi/2) (centered),
+// which an FPGA gets from the top two bits of the code. Armed starts false (R = 0 is the wrap point of a wrap ramp;
+// a centered ramp arms on its first step). A full sweep of the range passes the far half once: one count per ramp
+// period, at the wrap, with its sign. A bipolar reset lands at 0, inside the range and far from +-2 pi, so every
+// bipolar reset counts. The chatter is the difference between jumps and periods.
 #pragma once
 
 #include <cstdint>
@@ -28,7 +38,10 @@ struct RampAccumulator final {
     if (p.dac_bits < 2 || p.dac_bits > 24) throw InputError("ramp_bits must lie in [2, 24]");
   }
 
-  void reset() { ramp = 0; }
+  void reset() {
+    ramp = 0;
+    armed = false;
+  }
 
   // Adds the step s (register units) and applies the architecture's reset.
   std::int64_t step(std::int64_t s) noexcept {
@@ -53,6 +66,20 @@ struct RampAccumulator final {
     return jump;
   }
 
+  // The period this step completed: its jump when armed (+-1), else 0; then re-arms in the far half. Call once per
+  // step with step()'s return value.
+  std::int64_t period(std::int64_t jump) noexcept {
+    if constexpr (A == RampReset::kBipolar) {
+      return jump;
+    } else {
+      constexpr std::int64_t kFarStart = A == RampReset::kWrap ? kPiUnits / 2 : -kPiUnits / 2;
+      const bool far = static_cast<std::uint64_t>(ramp - kFarStart) < static_cast<std::uint64_t>(kPiUnits);
+      const std::int64_t counted = armed ? jump : 0;
+      armed = (armed && jump == 0) || far;
+      return counted;
+    }
+  }
+
   std::int64_t code() const noexcept { return ramp >> shift; }  // arithmetic shift: floor
   std::int64_t code_offset() const {
     if constexpr (A == RampReset::kWrap) return 0;
@@ -67,6 +94,7 @@ struct RampAccumulator final {
   Params params;
   int shift;
   std::int64_t ramp = 0;  // R, register units
+  bool armed = false;     // the period counter's hysteresis (wrap and centered)
 };
 
 // A kernel T<A> for each of the three architectures, chosen once per run (make_by_architecture) and visited once

@@ -107,7 +107,8 @@ SampleEngine::SampleEngine(const GyroConfig& config, RateSourcePtr applied_rate,
       dac_step_({config.loop.ramp_bits}),
       phase_crosstalk_(std::make_shared<const CrosstalkCodeTable>(config)),
       injected_(options.injected_rate),
-      injector_({.dac_bits = config.loop.ramp_bits}) {
+      injector_({.dac_bits = config.loop.ramp_bits,
+                 .offset_binary = config.injector.dac_range == InjectorDacRange::kOffsetBinary}) {
   FOGLAB_CHECK(source_ != nullptr, "the sample engine needs a rate source");
   injector_gain_ = (1.0 + config.injector.gain_error) * (1.0 + config.injector.adder_mismatch);
   injector_tracks_vpi_ = config.injector.track_vpi;
@@ -170,7 +171,7 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
     if (injected_ && !open) {  // the injector steps once per tau, synchronous with the slot
       const InjectorPath::Advance a = injector_.advance();
       period_.injected_steps += a.step_lsb;
-      const auto j = static_cast<double>(a.code);
+      const auto j = static_cast<double>(a.code - injector_.code_offset);  // the DAC's output level v_n
       injected_v_ = j * (injector_tracks_vpi_ ? dac_.volts_per_code * injector_gain_ : injector_untracked_v_);
     }
     const ModulationSlot m = modulation.step();
@@ -223,9 +224,11 @@ void SampleEngine::kernel(R& ramp, M& modulation, std::int64_t count, bool open)
       dac_.set_trim(gain_loop_.trim());
     }
     const std::int64_t s = first_loop_.step(hold != 0 ? 0 : d);
-    const LoopUpdate u{s, ramp.step(s)};
+    const std::int64_t jump = ramp.step(s);
+    const LoopUpdate u{s, jump, ramp.period(jump)};
     period_.add(u);
-    total_resets_ += (u.jump != 0);
+    total_resets_ += (u.period != 0);
+    total_wraps_ += (u.jump != 0);
     net_resets_ += u.jump;
   }
 }

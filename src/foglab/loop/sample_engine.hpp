@@ -58,7 +58,7 @@ struct SampleEngineOptions {
   // As PhaseEngineOptions: add the earth-rate component of [site]/[mount] to the source.
   bool include_earth_rate = true;
   // As PhaseEngineOptions: the simulated rate the injector applies (rad/s, nominal); none when null. Its DAC code j
-  // drives the adder with V_injected = j V_code g_inj, g_inj = (1 + injector.gain_error)(1 + adder_mismatch), where
+  // drives the adder with V_injected = v V_code g_inj (v = j, or j - 2^(N-1) for an offset-binary injector DAC), g_inj = (1 + injector.gain_error)(1 + adder_mismatch), where
   // V_code is the gyro DAC's trimmed volts per code when [injector] track_vpi (its full scale follows the gain loop),
   // else the untrimmed V_lsb (1 + sample.dac_gain_error) of a DAC built like the gyro's.
   RateSourcePtr injected_rate;
@@ -89,7 +89,8 @@ class SampleEngine {
   double ramp_phase_rad() const;
   double rate_register_rad() const { return units_to_phase(first_loop_.integrator.rate); }
   double unwrapped_ramp_rad() const;
-  std::int64_t total_resets() const { return total_resets_; }
+  std::int64_t total_resets() const { return total_resets_; }  // ramp periods (loop/ramp.hpp)
+  std::int64_t total_wraps() const { return total_wraps_; }    // every 2 pi jump, chatter included
   std::int64_t net_resets() const { return net_resets_; }
   double dac_gain_trim() const { return dac_.trim; }  // the gain loop's correction (1 + trim)
   std::int64_t adc_clipped() const { return adc_.clipped; }
@@ -145,6 +146,7 @@ class SampleEngine {
 
   std::int64_t step_ = 0;
   std::int64_t total_resets_ = 0;
+  std::int64_t total_wraps_ = 0;
   std::int64_t net_resets_ = 0;
 
   OutputPeriod period_;  // the current output period

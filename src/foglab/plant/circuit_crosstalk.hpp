@@ -1,9 +1,11 @@
 // Circuit crosstalk of a DAC voltage into the ADC input (PHYSICS.md sections 4 and 7), one sample per step():
 //   u_ADC += gamma (h * V)_i + beta (h * V^2)_i,   h first order: y_i = y_{i-1} + a (x_i - y_{i-1}),
 //   a = 1 - exp(-dt / tau_c)  (tau_c = 0: a = 1, direct coupling). V is the feedback DAC voltage or the summed drive.
-// Sign: square modulation turns beta V^2 into the linear e = k R with k = -beta Vpi^2 / (2 pi U0), and the loop locks
-// only for de/dR > 0, so a board whose quadratic coupling makes a dead band has beta < 0 (four-state modulation
-// reverses the slope: e = -k R). gamma V gives a constant bias when only the ramp wraps, a rectangular e(R) of height
+// Sign: square modulation turns beta V^2 into the linear e = k R with k = -beta Vpi^2 / (2 pi U0) (four-state
+// modulation reverses the slope: e = -k R; plant/circuit_equivalent.hpp). Both signs make a dead band: beta < 0
+// (k > 0) locks the ramp at R* = -phi_s / k in every architecture; beta > 0 (k < 0) locks only on a wrap or centered
+// ramp, the ramp chattering across the wrap (wrap: for 0 < phi_s < 2 pi |k|), and never on a bipolar one
+// (loop/lock_theory.hpp). gamma V gives a constant bias when only the ramp wraps, a rectangular e(R) of height
 // gamma V_2pi / (2 U0) over pi/2 zones when ramp and modulation wrap together. Initial state: filters at 0.
 #pragma once
 

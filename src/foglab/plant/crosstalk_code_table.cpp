@@ -17,7 +17,10 @@ CrosstalkCodeTable::CrosstalkCodeTable(const GyroConfig& config, bool extend_for
       count *= 2;
       break;
   }
-  if (extend_for_injector) count += std::int64_t{1} << n;
+  if (extend_for_injector) {
+    count += std::int64_t{1} << n;
+    if (config.injector.dac_range == InjectorDacRange::kOffsetBinary) offset += std::int64_t{1} << (n - 1);
+  }
   active = has_phase_crosstalk(config.crosstalk);
   if (!active) return;
   units.resize(static_cast<std::size_t>(count));

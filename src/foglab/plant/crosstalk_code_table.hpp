@@ -3,7 +3,8 @@
 //   table[code + offset] = round(e(code * LSB) * 2^48 / 2 pi)
 // for code over the architecture's range ([0, 2^N), [-2^(N-1), 2^(N-1)) or [-2^N, 2^N)). With crosstalk from the
 // summed drive (source = "drive") and an injector on the adder, e is a function of the sum of the two DAC codes,
-// the injector's in [0, 2^N): the table then extends 2^N codes further up (extend_for_injector).
+// the injector's output level in [0, 2^N) (unipolar) or [-2^(N-1), 2^(N-1)) (offset-binary, [injector] dac_range):
+// the table then extends over 2^N codes more, up or half down and half up (extend_for_injector).
 #pragma once
 
 #include <cstdint>

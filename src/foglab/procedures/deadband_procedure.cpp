@@ -17,6 +17,7 @@
 #include "foglab/loop/sample_engine.hpp"
 #include "foglab/procedures/board_procedure.hpp"
 #include "foglab/procedures/deadband_plan.hpp"
+#include "foglab/procedures/drive_injector_warning.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "foglab/stimulus/turntable.hpp"
 
@@ -433,6 +434,9 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
                                      "slower {}",
                                      rad_per_s_to_deg_per_h(r.lag_rad_per_s), 100.0 * r.lag_rad_per_s / raw_half,
                                      o.method == DeadbandMethod::kInjected ? "--sweep-rate" : "--table-rate"));
+  }
+  if (o.method == DeadbandMethod::kInjected) {
+    if (std::string w = drive_injector_warning(c); !w.empty()) r.warnings.push_back(std::move(w));
   }
   if (o.method == DeadbandMethod::kTurntable && r.raw.found) {
     const double alpha_deg = 0.5 * (r.raw.end_s - r.raw.start_s) * o.table_rate_deg_per_s;

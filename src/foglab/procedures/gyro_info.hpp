@@ -56,6 +56,12 @@ struct GyroInfo {
   DerivedQuantities derived;
   std::optional<std::array<double, 2>> dead_band_theory_rad_per_s;  // input rate; none when the loop never locks
   std::optional<std::array<double, 2>> dead_band_theory_lsb_per_tau;
+  // Circuit crosstalk: the linear k its beta V^2 term is equivalent to (plant/circuit_equivalent.hpp), the constant
+  // error b of its gamma V term as the bias b / K_s it adds to the reading, and what both give; none for the other
+  // models.
+  std::optional<double> circuit_equivalent_k;
+  std::optional<double> circuit_bias_rad_per_s;
+  std::string dead_band_theory_note;  // why there is no band, or where it comes from ("" for the plain closed form)
   ConfigView config;
 
   template <class V>
@@ -80,6 +86,9 @@ struct GyroInfo {
     }
     v("dead_band_theory_applied_deg_per_h", applied, {.scale = kDegPerHPerRadPerS});
     v("dead_band_theory_lsb_per_tau", dead_band_theory_lsb_per_tau, {});
+    v("dead_band_theory_note", dead_band_theory_note, {});
+    v("circuit_equivalent_k", circuit_equivalent_k, {});
+    v("circuit_bias_deg_per_h", circuit_bias_rad_per_s, {.scale = kDegPerHPerRadPerS});
     v("config", config, {});
   }
 };

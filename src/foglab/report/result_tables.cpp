@@ -60,6 +60,9 @@ std::string gyro_info_text(GyroConfig config) {
         fmt::format("[{:.6g}, {:.6g}]", applied[0].get<double>(), applied[1].get<double>()), "deg/h");
     row("  half width", fmt::format("{:.6g}", 0.5 * (band[1].get<double>() - band[0].get<double>())), "deg/h");
   }
+  if (const auto& note = j["dead_band_theory_note"]; !note.get<std::string>().empty()) {
+    out += fmt::format("  ({})\n", note.get<std::string>());
+  }
   out += "\nParameters\n";
   config.for_each_section([&](auto& section) {
     out += fmt::format(" [{}]\n", std::remove_reference_t<decltype(section)>::kSection);
