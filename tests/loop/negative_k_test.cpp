@@ -219,14 +219,7 @@ TEST(NegativeK, PhaseEngineMeanOutputFollowsTheClosedForms) {
 
 // The sample engine with circuit crosstalk beta > 0: k = -beta Vpi^2 / (2 pi U0) < 0 (plant/circuit_equivalent.hpp).
 GyroConfig circuit_gyro(RampReset a, double beta_per_v) {
-  GyroConfig c;
-  c.name = "negative-k-circuit";
-  c.loop.ramp_bits = 18;
-  c.loop.ramp_reset = a;
-  c.sample.samples_per_tau = 8;
-  c.sample.skip_samples = 1;
-  c.sample.adc_bits = 18;
-  c.sample.gain_loop = false;
+  GyroConfig c = test::sample_gyro(a, 18, 18);
   c.crosstalk.model = CrosstalkModel::kCircuit;
   c.crosstalk.beta_per_v = beta_per_v;
   return c;

@@ -1,9 +1,9 @@
 // Resets counted as ramp periods (loop/ramp.hpp period()): chatter across the wrap point is no reset, a full sweep
 // of the range is one, with its sign; and on both engines the counted resets are the ramp's net travel in periods.
 //
-// The claims checked (loop/ramp.hpp): chatter across the wrap point counts nothing; after every step the counted
-// periods P (signed) satisfy |P - U / 2 pi| <= 1 on a wrap ramp and 1.5 on a centered one (which starts half a
-// period from its wrap point), U the unwrapped ramp from the start; every bipolar reset counts.
+// The claims checked (loop/ramp.hpp): chatter across the wrap point counts nothing; over a one-way sweep the signed
+// count P is the unwrapped travel U / 2 pi to a period at each end (on an engine's run from the start: one period,
+// 1.5 centered); every bipolar reset counts; and the first wrap after the ramp reverses is counted.
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -80,20 +80,41 @@ void periods_follow_the_travel() {
   Counts<A> c;
   Xoshiro256pp rng(7);
   int128 unwrapped = 0;
-  // Random walks with a drift of either sign, steps up to 0.3 pi: sweeps, returns and chatter mixed.
+  // Random walks with a drift of either sign and noise steps up to 0.05 pi (the regime of a loop: chatter far below the
+  // pi/2 margin of the far half): sweeps, reversals and chatter mixed.
   for (int leg = 0; leg < 40; ++leg) {
     const double drift = (leg % 2 == 0 ? 1.0 : -1.0) * 0.01 * (1 + leg % 5);
+    const std::int64_t p0 = c.periods;
+    const int128 u0 = unwrapped;
     for (int i = 0; i < 20000; ++i) {
-      const auto s = static_cast<std::int64_t>((drift + 0.3 * (rng.uniform01() - 0.5)) * static_cast<double>(kPiUnits));
+      const auto s = static_cast<std::int64_t>((drift + 0.1 * (rng.uniform01() - 0.5)) * static_cast<double>(kPiUnits));
       unwrapped += s;
       step(r, s, c);
-      const double travel = static_cast<double>(unwrapped) / static_cast<double>(kTwoPiUnits);
-      const double bound = A == RampReset::kWrap ? 1.0 : (A == RampReset::kCentered ? 1.5 : 1.0);
-      ASSERT_LE(std::abs(static_cast<double>(c.periods) - travel), bound) << "leg " << leg << " step " << i;
     }
+    // One leg is a one-way sweep between two reversals: its count is its travel to a period at each end.
+    const double travel = static_cast<double>(unwrapped - u0) / static_cast<double>(kTwoPiUnits);
+    ASSERT_LE(std::abs(static_cast<double>(c.periods - p0) - travel), 2.0) << "leg " << leg;
   }
   // Each counted period is a sweep: every count between sign changes of the travel is at least a period apart.
   EXPECT_LE(c.counted, c.jumps);
+}
+
+// A sweep down the range, then back up: the first wrap after the reversal completes a sweep and counts.
+template <RampReset A>
+void reversal_counts() {
+  RampAccumulator<A> r({15});
+  Counts<A> c;
+  for (int i = 0; i < 40; ++i) step(r, -kPiUnits / 8, c);  // 5 pi down
+  const std::int64_t down = c.counted;
+  for (int i = 0; i < 24; ++i) step(r, kPiUnits / 8, c);  // 3 pi up: across the wrap at least once
+  EXPECT_GE(down, 2);
+  EXPECT_GE(c.counted - down, 1);
+  EXPECT_LE(std::abs(static_cast<double>(c.periods) - static_cast<double>(-40 + 24) / 16.0), 2.0);
+}
+
+TEST(RampPeriods, TheFirstWrapAfterAReversalCounts) {
+  reversal_counts<RampReset::kWrap>();
+  reversal_counts<RampReset::kCentered>();
 }
 
 TEST(RampPeriods, CountedPeriodsAreTheNetTravel) {
@@ -112,8 +133,12 @@ void engine_counts(const GyroConfig& c, double phi, std::int64_t steps, bool exp
   // A one-way sweep: the counted resets are |P|, within the header's bound of the travel.
   const double bound = c.loop.ramp_reset == RampReset::kCentered ? 1.5 : 1.0;
   EXPECT_NEAR(static_cast<double>(e.total_resets()), std::abs(travel), bound + 1e-9);
-  if (c.loop.ramp_reset == RampReset::kBipolar) EXPECT_EQ(e.total_wraps(), e.total_resets());
-  if (expect_chatter) EXPECT_GT(e.total_wraps(), e.total_resets() + 10);
+  if (c.loop.ramp_reset == RampReset::kBipolar) {
+    EXPECT_EQ(e.total_wraps(), e.total_resets());
+  }
+  if (expect_chatter) {
+    EXPECT_GT(e.total_wraps(), e.total_resets() + 10);
+  }
 }
 
 TEST(RampPeriods, PhaseEngineResetsAreRampPeriodsInEachArchitecture) {
@@ -137,13 +162,7 @@ TEST(RampPeriods, PhaseEngineResetsAreRampPeriodsInEachArchitecture) {
 TEST(RampPeriods, SampleEngineResetsAreRampPeriodsInEachArchitecture) {
   for (RampReset a : {RampReset::kWrap, RampReset::kCentered, RampReset::kBipolar}) {
     SCOPED_TRACE(static_cast<int>(a));
-    GyroConfig c;
-    c.name = "periods";
-    c.loop.ramp_bits = 12;
-    c.loop.ramp_reset = a;
-    c.sample.samples_per_tau = 8;
-    c.sample.skip_samples = 1;
-    c.sample.gain_loop = false;
+    GyroConfig c = test::sample_gyro(a, 12);
     c.noise.arw_deg_per_sqrt_h = 0.05;
     c.crosstalk.model = CrosstalkModel::kLinear;
     c.crosstalk.k = 1e-3;

@@ -19,6 +19,13 @@
 namespace foglab {
 namespace {
 
+SimulateOptions at_rate(double rate_rad_per_s, double duration_s) {
+  SimulateOptions o;
+  o.applied_rate_rad_per_s = rate_rad_per_s;
+  o.duration_s = duration_s;
+  return o;
+}
+
 TEST(Simulate, SteadyStateLeavesTheLockEntryTransientOut) {
   // k = 1e-4 bipolar: tau / k = 0.108 s; 30 tau / k of run.
   const GyroConfig c = test::linear_gyro(1e-4, RampReset::kBipolar, 15);
@@ -26,7 +33,7 @@ TEST(Simulate, SteadyStateLeavesTheLockEntryTransientOut) {
   const double t_k = d.tau_s / 1e-4;
   const double edge = kTwoPi * 1e-4 / d.sagnac_scale_s;
   const double input = 0.5 * edge;
-  const SimulateResult r = run_simulate(c, {.applied_rate_rad_per_s = input, .duration_s = 30.0 * t_k});
+  const SimulateResult r = run_simulate(c, at_rate(input, 30.0 * t_k));
   EXPECT_TRUE(r.locked);
   EXPECT_NEAR(r.transient_time_constant_s, t_k, 1e-12 * t_k);
   EXPECT_NEAR(r.transient_excluded_s, 10.0 * t_k, d.tau_s);
@@ -39,13 +46,13 @@ TEST(Simulate, SteadyStateLeavesTheLockEntryTransientOut) {
   const double lsb_rate = d.lsb_phase_rad / (d.sagnac_scale_s * rest_s);
   EXPECT_LT(std::abs(r.steady_state_rate_rad_per_s), std::exp(-10.0) * input * t_k / rest_s + lsb_rate);
   // Outside: the steady state within a reset period's travel (2 pi / K_s over the rest) of the closed form.
-  const SimulateResult o = run_simulate(c, {.applied_rate_rad_per_s = 3.0 * edge, .duration_s = 30.0 * t_k});
+  const SimulateResult o = run_simulate(c, at_rate(3.0 * edge, 30.0 * t_k));
   EXPECT_FALSE(o.locked);
   const double theory = measured_phase_rad(c, 3.0 * edge * d.sagnac_scale_s) / d.sagnac_scale_s;
   EXPECT_NEAR(o.steady_state_rate_rad_per_s, theory,
               kTwoPi / (d.sagnac_scale_s * rest_s) + 2.0 * 1e-4 / c.loop.gain * std::abs(theory));
   // A run shorter than 20 T_c leaves only its first half out, and says so.
-  const SimulateResult s = run_simulate(c, {.applied_rate_rad_per_s = input, .duration_s = 4.0 * t_k});
+  const SimulateResult s = run_simulate(c, at_rate(input, 4.0 * t_k));
   EXPECT_FALSE(s.steady_state_settled);
   EXPECT_NEAR(s.transient_excluded_s, 2.0 * t_k, d.tau_s);
 }

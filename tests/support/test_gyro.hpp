@@ -32,4 +32,16 @@ inline GyroConfig sine_gyro(double amplitude_rad, double phase_rad, RampReset re
   return c;
 }
 
+// A gyro for the sample engine: the paper's at 8 samples per tau, 1 skipped, the gain loop off.
+inline GyroConfig sample_gyro(RampReset reset, int ramp_bits = 18, int adc_bits = 14) {
+  GyroConfig c = paper_gyro();
+  c.loop.ramp_bits = ramp_bits;
+  c.loop.ramp_reset = reset;
+  c.sample.samples_per_tau = 8;
+  c.sample.skip_samples = 1;
+  c.sample.adc_bits = adc_bits;
+  c.sample.gain_loop = false;
+  return c;
+}
+
 }  // namespace foglab::test

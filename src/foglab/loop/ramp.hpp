@@ -9,14 +9,20 @@
 //
 // Ramp periods (period()): what the gyro's reset counter reports. On wrap and centered ramps R can chatter across
 // the wrap point (the 0/1-LSB dither of a sub-LSB rate, noise, or the locked state of a negative k), each crossing a
-// 2 pi jump of the register; a counter of register carries would read that chatter as thousands of resets. So the
-// counter is a Schmitt trigger on the net wrap count n (up/down counter of the jumps): it reports P, and counts
-// +1 when n rises above P (P <- n) and -1 when n falls below P - 1 (P <- n + 1), so n stays in [P - 1, P]. Chatter
-// between n = P - 1 and P counts nothing; a sweep of the whole range moves n by one more and counts one period, at
-// the wrap, with its sign; a half excursion that returns counts nothing. With n = floor of the unwrapped ramp in
-// periods from a wrap point, |P - U / 2 pi| <= 1 (wrap; centered, which starts half a period from its wrap: 1.5).
-// This is what an FPGA gets from two counters and a compare. P = n = 0 at the start. A bipolar reset lands at 0,
-// far from +-2 pi: no chatter is possible and every bipolar reset counts.
+// 2 pi jump of the register; a counter of register carries would read that chatter as thousands of resets. So a jump
+// counts as a period only when the ramp has been in the half of its range away from the wrap point since the last
+// counted one: a one-bit hysteresis, "armed" when R lies in [pi/2, 3 pi/2) (wrap) or [-pi/2, pi/2) (centered),
+// which an FPGA gets from the top two bits of the code. Armed starts false (R = 0 is the wrap point of a wrap ramp;
+// a centered ramp arms on its first step). A sweep of the range passes the far half once: one count per ramp period,
+// at the wrap, with its sign, in either direction, and the first wrap after the ramp reverses (a lock entered and
+// left the other way, as in a sweep through a wrap ramp's one-sided band) counts too. Net wraps with a one-wrap
+// Schmitt trigger would drop that one; the hysteresis drops only returns across the wrap without a visit to the far
+// half. Over a one-way sweep the signed count P is the unwrapped travel U / 2 pi to a period at each end (from the
+// start: one period, centered 1.5, as it starts half a period from its wrap). Noise large enough to carry the ramp
+// into the far half and back across the wrap repeatedly can gain or lose counts (a known limit: a loop's chatter is
+// far below that pi/2 margin). A bipolar reset lands at 0, far from
+// +-2 pi: no chatter is possible and every bipolar reset counts. The chatter is the difference between jumps and
+// periods.
 #pragma once
 
 #include <cstdint>
@@ -41,8 +47,7 @@ struct RampAccumulator final {
 
   void reset() {
     ramp = 0;
-    net_wraps = 0;
-    counted_wraps = 0;
+    armed = false;
   }
 
   // Adds the step s (register units) and applies the architecture's reset.
@@ -68,21 +73,17 @@ struct RampAccumulator final {
     return jump;
   }
 
-  // The period this step completed (+1, -1 or 0, see the header). Call once per step with step()'s return value.
+  // The period this step completed: its jump when armed (+-1), else 0; then re-arms in the far half. Call once per
+  // step with step()'s return value.
   std::int64_t period(std::int64_t jump) noexcept {
     if constexpr (A == RampReset::kBipolar) {
       return jump;
     } else {
-      net_wraps += jump;
-      if (net_wraps > counted_wraps) {
-        counted_wraps = net_wraps;
-        return 1;
-      }
-      if (net_wraps < counted_wraps - 1) {
-        counted_wraps = net_wraps + 1;
-        return -1;
-      }
-      return 0;
+      constexpr std::int64_t kFarStart = A == RampReset::kWrap ? kPiUnits / 2 : -kPiUnits / 2;
+      const bool far = static_cast<std::uint64_t>(ramp - kFarStart) < static_cast<std::uint64_t>(kPiUnits);
+      const std::int64_t counted = armed ? jump : 0;
+      armed = (armed && jump == 0) || far;
+      return counted;
     }
   }
 
@@ -100,8 +101,7 @@ struct RampAccumulator final {
   Params params;
   int shift;
   std::int64_t ramp = 0;  // R, register units
-  std::int64_t net_wraps = 0;      // n: the jumps with sign (wrap and centered)
-  std::int64_t counted_wraps = 0;  // P: the counter the periods are counted on
+  bool armed = false;     // the period counter's hysteresis (wrap and centered)
 };
 
 // A kernel T<A> for each of the three architectures, chosen once per run (make_by_architecture) and visited once
