@@ -66,6 +66,9 @@ std::string gyro_info_text(GyroConfig config) {
         fmt::format("[{:.6g}, {:.6g}]", applied[0].get<double>(), applied[1].get<double>()), "deg/h");
     row("  half width", fmt::format("{:.6g}", 0.5 * (band[1].get<double>() - band[0].get<double>())), "deg/h");
   }
+  if (const auto& note = j["dead_band_theory_note"]; !note.get<std::string>().empty()) {
+    out += fmt::format("  ({})\n", note.get<std::string>());
+  }
   out += config.source_file.empty()
              ? "\nParameters\n"
              : "\nParameters (\"default\": not in the file, foglab's default)\n";
