@@ -113,22 +113,22 @@ constexpr MatrixGyro kWrap20{"20-bit wrap 5000 m", 5000.0, 0.12, 1550.0, 20, Ram
 constexpr MatrixGyro kBipolar14{"14-bit bipolar 1000 m", 1000.0, 0.08, 1550.0, 14, RampReset::kBipolar, 1e-5, 0.03,
                                 1000.0};
 
-TEST(DeadbandMatrix, NoiselessWrap20Injected) {
-  MatrixGyro g = kWrap20;
+// The same gyro without noise.
+MatrixGyro noiseless(MatrixGyro g) {
   g.sigma_r_rad = 0.0;
-  expect_noiseless_point(g, DeadbandMethod::kInjected);
+  return g;
+}
+
+TEST(DeadbandMatrix, NoiselessWrap20Injected) {
+  expect_noiseless_point(noiseless(kWrap20), DeadbandMethod::kInjected);
 }
 
 TEST(DeadbandMatrix, NoiselessWrap20Turntable) {
-  MatrixGyro g = kWrap20;
-  g.sigma_r_rad = 0.0;
-  expect_noiseless_point(g, DeadbandMethod::kTurntable);
+  expect_noiseless_point(noiseless(kWrap20), DeadbandMethod::kTurntable);
 }
 
 TEST(DeadbandMatrix, NoiselessCentered15Injected) {
-  MatrixGyro g = kCentered15;
-  g.sigma_r_rad = 0.0;
-  expect_noiseless_point(g, DeadbandMethod::kInjected);
+  expect_noiseless_point(noiseless(kCentered15), DeadbandMethod::kInjected);
 }
 
 TEST(DeadbandMatrix, NoisyCompact12CenteredInjected) { expect_noisy_point(kCompact12Centered, DeadbandMethod::kInjected); }
@@ -141,9 +141,7 @@ TEST(DeadbandMatrix, NoisyWrap16Injected) { expect_noisy_point(kWrap16, Deadband
 //  - the 20-bit wrap gyro at sigma_R = 0.05: the noise-aware fit reads h 3 % low on average, |error| up to 3.4 sd;
 //  - the 14-bit bipolar gyro at sigma_R = 0.03: one seed of six 3 % low at 5 sd (the others within 0.5 %).
 TEST(DeadbandMatrix, DISABLED_NoiselessCentered15Turntable) {
-  MatrixGyro g = kCentered15;
-  g.sigma_r_rad = 0.0;
-  expect_noiseless_point(g, DeadbandMethod::kTurntable);
+  expect_noiseless_point(noiseless(kCentered15), DeadbandMethod::kTurntable);
 }
 TEST(DeadbandMatrix, DISABLED_NoisyWrap20Injected) { expect_noisy_point(kWrap20, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, DISABLED_NoisyBipolar14Injected) { expect_noisy_point(kBipolar14, DeadbandMethod::kInjected); }

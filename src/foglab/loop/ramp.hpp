@@ -129,5 +129,7 @@ inline AnyRampAccumulator make_ramp_accumulator(RampReset a, int dac_bits) {
 // The lowest and highest ramp phase the architecture allows, rad.
 inline double ramp_range_min_rad(RampReset a) { return a == RampReset::kWrap ? 0.0 : (a == RampReset::kCentered ? -kPi : -kTwoPi); }
 inline double ramp_range_max_rad(RampReset a) { return a == RampReset::kWrap ? kTwoPi : (a == RampReset::kCentered ? kPi : kTwoPi); }
+// Its width, rad: 2 pi (wrap, centered) or 4 pi (bipolar).
+inline double ramp_range_rad(RampReset a) { return ramp_range_max_rad(a) - ramp_range_min_rad(a); }
 
 }  // namespace foglab

@@ -24,6 +24,24 @@
 namespace foglab {
 namespace {
 
+// T = -1 / slope of the least-squares line of ln y against t over the points added (0 with fewer than 3 or no decay).
+struct LogDecayFit {
+  double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, n = 0.0;
+  void add(double t, double y) {
+    const double l = std::log(y);
+    st += t;
+    sl += l;
+    stt += t * t;
+    stl += t * l;
+    n += 1.0;
+  }
+  double time_constant() const {
+    if (n < 3.0) return 0.0;
+    const double slope = (n * stl - st * sl) / (n * stt - st * st);
+    return slope < 0.0 ? -1.0 / slope : 0.0;
+  }
+};
+
 // Either engine: the injector's level drives the adder of the phase engine or the sample engine alike.
 // The gyro time procedures/deadband_plan.hpp expects of the search (0 when the gyro has no closed-form band).
 double expected_search_time_s(const GyroConfig& c) {
@@ -98,7 +116,7 @@ class Search {
     const double period = output_period_s();
     double t = 0.0;
     reset = false;
-    double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, n = 0.0;
+    LogDecayFit fit;
     while (t < limit) {
       double sum = 0.0;
       for (int i = 0; i < kChunk; ++i) {
@@ -113,25 +131,17 @@ class Search {
       t += kChunk * period;
       const double y = std::abs(sum / kChunk);
       if (y < 0.25 * std::abs(y0)) break;
-      if (y < 0.9 * std::abs(y0)) {
-        const double l = std::log(y);
-        st += tc;
-        sl += l;
-        stt += tc * tc;
-        stl += tc * l;
-        n += 1.0;
-      }
+      if (y < 0.9 * std::abs(y0)) fit.add(tc, y);
     }
-    if (t < limit && n < 3.0) {
+    if (t < limit && fit.n < 3.0) {
       // Decayed within a few chunks: too fast to time with chunks this long (-1: the caller retries with
       // single output samples); a loop faster than the output rate itself cannot be timed.
       if (kChunk > 1) return -1.0;
       throw InputError("adaptive search: the loop settles within 3 output periods (tau/k < " +
                        std::to_string(3.0 * period) + " s): raise [loop] output_rate_hz");
     }
-    if (t >= limit || n < 3.0) return limit;
-    const double slope = (n * stl - st * sl) / (n * stt - st * st);
-    return slope < 0.0 ? -1.0 / slope : limit;
+    const double t_lock = t < limit ? fit.time_constant() : 0.0;
+    return t_lock > 0.0 ? t_lock : limit;
   }
   void set_level(double input) { *level_ = input - offset_; }
 
@@ -168,10 +178,11 @@ class Search {
         for (std::size_t i = 0; i < m; ++i) sum[i] += sign * (y[i] - before) / 2.0;
         ++halves;
       }
+      // The half's settled value: the mean of its last eighth (at least its last sample).
+      const std::size_t n_tail = std::max<std::size_t>(1, m / 8);
       double tail = 0.0;
-      for (std::size_t i = m - m / 8; i < m; ++i) tail += y[i];
-      before = tail / static_cast<double>(m / 8 > 0 ? m / 8 : 1);
-      if (m / 8 == 0) before = y[m - 1];
+      for (std::size_t i = m - n_tail; i < m; ++i) tail += y[i];
+      before = tail / static_cast<double>(n_tail);
     }
     for (double& x : sum) x /= std::max(halves, 1);
     return sum;
@@ -205,8 +216,9 @@ class Search {
   double diff_count_ = 0.0;
 };
 
-// The loop's time constant (after the dwell at the centre that starts the search): step a fifth of the range (up to `hi_end`) and time the output's
-// decay to 1/e; a smaller step after a reset. Returns {time constant, the step that locked}.
+// The loop's time constant (after the dwell at the centre that starts the search): step a fifth of the range (up
+// to `hi_end`) and time the output's decay to 1/e; a smaller step after a reset. Returns {time constant, the step
+// that locked}.
 template <class Engine>
 std::pair<double, double> measure_time_constant(Search<Engine>& s, double center, double hi_end) {
   double step = 0.2 * (hi_end - center);
@@ -237,20 +249,11 @@ std::pair<double, double> measure_time_constant(Search<Engine>& s, double center
 // T = -1 / slope of ln u against t over the samples of the mean response u where it lies between 0.9 a and
 // `floor`; 0 when fewer than 3 samples do or u does not decay.
 double decay_fit(const std::vector<double>& u, double a, double floor, double period) {
-  double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0, n = 0.0;
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    if (u[i] < floor) break;
-    if (u[i] > 0.9 * a) continue;
-    const double t = (static_cast<double>(i) + 0.5) * period;
-    const double l = std::log(u[i]);
-    st += t;
-    sl += l;
-    stt += t * t;
-    stl += t * l;
-    n += 1.0;
+  LogDecayFit fit;
+  for (std::size_t i = 0; i < u.size() && u[i] >= floor; ++i) {
+    if (u[i] <= 0.9 * a) fit.add((static_cast<double>(i) + 0.5) * period, u[i]);
   }
-  const double slope = n >= 3.0 ? (n * stl - st * sl) / (n * stt - st * st) : 0.0;
-  return slope < 0.0 ? -1.0 / slope : 0.0;
+  return fit.time_constant();
 }
 
 // Under noise: the time constant from the ensemble mean of a square wave's step responses (Search::
@@ -281,9 +284,9 @@ std::pair<double, double> measure_time_constant_noisy(Search<Engine>& s, double 
     double final_half_s = half_s;
     while (final_half_s < 6.0 * expected_t_s) final_half_s *= 2.0;
     const double foreseen_s = s.time_s() - start_s + 2.0 * cycles * (2.0 * final_half_s - half_s);
-    if (foreseen_s > budget_s || s.time_s() - start_s + 2.0 * cycles * half_s > budget_s) {
+    if (foreseen_s > budget_s) {
       throw refuse(fmt::format("about {:.3g} s of gyro time to time it, more than {:.3g} s, 10 linear sweeps",
-                               std::max(foreseen_s, 2.0 * cycles * half_s), budget_s));
+                               foreseen_s, budget_s));
     }
     bool reset = false;
     const std::vector<double> u = s.square_wave_response(center, a, half_s, static_cast<int>(cycles), reset);

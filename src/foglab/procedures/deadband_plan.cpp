@@ -46,7 +46,7 @@ std::optional<BandModel> band_model(const GyroConfig& c) {
 
 BandModel band_model_from_phase(const GyroConfig& c, const PhaseInterval& phase) {
   const DerivedQuantities d = derive(c);
-  const double range = ramp_range_max_rad(c.loop.ramp_reset) - ramp_range_min_rad(c.loop.ramp_reset);
+  const double range = ramp_range_rad(c.loop.ramp_reset);
   BandModel b;
   b.center_rad_per_s = 0.5 * (phase.lower_rad + phase.upper_rad) / d.sagnac_scale_s;
   b.half_width_rad_per_s = 0.5 * (phase.upper_rad - phase.lower_rad) / d.sagnac_scale_s;

@@ -153,7 +153,7 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
   const double half = r.half_width_rad_per_s();
   const double s_abs = std::abs(r.raw.sweep_rate_rad_per_s2);
   const double block = s_abs * r.record.block_s / std::sqrt(12.0);
-  const double range = ramp_range_max_rad(c.loop.ramp_reset) - ramp_range_min_rad(c.loop.ramp_reset);
+  const double range = ramp_range_rad(c.loop.ramp_reset);
   const double k_eff = 2.0 * half * d.sagnac_scale_s / range;
   const double scatter = std::sqrt(std::max(0.0, r.diffusion_rad2_per_s * d.tau_s * k_eff)) / d.sagnac_scale_s;
   if (r.source == BandSource::kFit) {
@@ -382,12 +382,11 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.source = r.raw.found ? BandSource::kZeroOutput : BandSource::kNone;
   }
   // k: the fit's for the linear model; otherwise the linear k of the same band width in this architecture.
-  const double range = c.loop.ramp_reset == RampReset::kBipolar ? 2.0 * kTwoPi : kTwoPi;
   if (c.crosstalk.model == CrosstalkModel::kLinear && r.fit_ok) {
     r.k_estimate = r.fit.params.scale;
   } else {
     const double width_phase = (r.upper_rad_per_s - r.lower_rad_per_s) * d.sagnac_scale_s;
-    r.k_estimate = width_phase / range;
+    r.k_estimate = width_phase / ramp_range_rad(c.loop.ramp_reset);
   }
   fill_uncertainty(r, c, d);
   return r;

@@ -7,6 +7,7 @@
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/loop/lock_theory.hpp"
+#include "foglab/loop/ramp.hpp"
 #include "foglab/plant/crosstalk.hpp"
 #include "foglab/procedures/ramp_density.hpp"
 
@@ -178,7 +179,7 @@ std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, Sw
   const SweepRecord& rec = v.record;
   std::vector<double> out(v.last - v.first, 0.0);
   const RampReset arch = config_.loop.ramp_reset;
-  const double span = arch == RampReset::kBipolar ? 2.0 * kTwoPi : kTwoPi;
+  const double span = ramp_range_rad(arch);
   // Cells a third of the locked spread wide (between 128 and 2048 of them).
   const double spread = locked_spread_rad(diffusion_, reference_scale_);
   const int cells = static_cast<int>(std::clamp(std::ceil(3.0 * span / spread), 128.0, 2048.0));
