@@ -449,8 +449,8 @@ PYBIND11_MODULE(_foglab, m) {
       "analyze",
       [](const py::object& log, const py::object& rate_col, const py::object& time_col, const py::object& applied_col,
          const std::string& units, std::optional<double> rate_hz, const py::object& gyro, const py::object& profile,
-         const std::string& ramp_reset, std::int64_t block, double z, std::optional<std::size_t> max_rows) {
-        const AnalyzeOptions opt = analyze_options_from({ramp_reset, block, z});
+         const std::string& ramp_reset, std::int64_t block, std::optional<std::size_t> max_rows) {
+        const AnalyzeOptions opt = analyze_options_from({ramp_reset, block});
         auto o = std::make_shared<AnalyzeOutcome>();
         if (!gyro.is_none()) o->gyro = gyro_of(gyro);
         std::vector<py::array_t<double>> keep;
@@ -467,7 +467,7 @@ PYBIND11_MODULE(_foglab, m) {
       py::arg("applied_col") = py::none(), py::arg("units") = LogOptions{}.units, py::arg("rate_hz") = py::none(),
       py::arg("gyro") = py::none(), py::arg("profile") = py::none(),
       py::arg("ramp_reset") = AnalyzeArguments{}.ramp_reset, py::arg("block") = AnalyzeArguments{}.block,
-      py::arg("z") = AnalyzeArguments{}.z, py::arg("max_rows") = py::none(),
+      py::arg("max_rows") = py::none(),
       doc("Dead band, bias and scale factor from a recorded sweep: a log file, or arrays as allan takes them "
           "(columns time_s, rate_deg_per_h, applied_deg_per_h and resets by default, as in a trace).",
           &cli::register_analyze, "analyze")

@@ -16,11 +16,11 @@ foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/allan_analysis.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/integrated_angle.cpp
-                 analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/ramp_density.cpp procedures/swept_fit.cpp
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
                  procedures/board_procedure.cpp procedures/suppression_evaluation.cpp procedures/log_analysis.cpp
+                 procedures/log_record.cpp procedures/log_gyro.cpp procedures/scale_factor_fit.cpp procedures/log_columns.cpp
                  procedures/constant_rate_run.cpp procedures/injector_sequence.cpp procedures/suppression_comparison.cpp
                  procedures/board_run.cpp procedures/gyro_info.cpp procedures/rate_log.cpp procedures/allan_log.cpp
                  procedures/run_time_estimate.cpp procedures/rate_arguments.cpp procedures/deadband_arguments.cpp

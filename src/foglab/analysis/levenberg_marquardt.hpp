@@ -1,5 +1,5 @@
-// The pieces both sweep fits share (analysis/swept_lock_fit.cpp, the log-only model; procedures/swept_fit.cpp, the
-// swept-loop model of a gyro config): the numerical Jacobian and Marquardt's damped step.
+// The pieces of the swept-loop model's fit (procedures/swept_fit.cpp): the numerical Jacobian and Marquardt's damped
+// step.
 //   jacobian():    J_ij = (f_i(x + h_j e_j) - f_i(x - h_j e_j)) / (2 h_j), or forward differences
 //                  (f_i(x + h_j e_j) - f_i(x)) / h_j when f(x) is given (for a model that costs much per call);
 //                  false when f leaves its domain within a step (f returns false there).

@@ -1,5 +1,5 @@
 // `foglab analyze LOG [--time-col C --rate-col C --applied-col C --units U --profile FILE --ramp-reset R
-//                      --gyro GYRO.toml --block N --z Z]`: dead band, bias and scale factor from a recorded sweep.
+//                      --gyro GYRO.toml --block N]`: dead band, bias and scale factor from a recorded sweep.
 // The output is paired with the applied rate (a column of the log, or a profile file of time and applied rate,
 // interpolated onto the log's times: procedures/rate_log.hpp read_sweep_log). The analysis is procedures/log_analysis.hpp's
 // analyze_log(); this file parses the options, reads the log, calls it and prints its result.
@@ -26,7 +26,7 @@ struct AnalyzeCliOptions {
   CommonOptions common;
   ReportOptions report;
   LogOptions log;
-  AnalyzeArguments run;  // --ramp-reset, --block, --z (procedures/command_arguments.hpp)
+  AnalyzeArguments run;  // --ramp-reset, --block (procedures/command_arguments.hpp)
 };
 
 int run_analyze(const AnalyzeCliOptions& o) {
@@ -55,17 +55,19 @@ Command register_analyze(CLI::App& root) {
   add_log_options(*app, o->log, /*with_applied=*/true, kDefaultAnalyzeMaxRows);
   app->add_option("--profile", o->log.profile, "applied-rate profile: time_s, applied_deg_per_h (or columns 0, 1)")
       ->type_name("FILE");
+  app->add_option("--angle-col", o->log.angle_col,
+                  "table angle column of a turntable log (deg about the vertical; default table_angle_deg when the "
+                  "log has no applied column): applied = earth rate on the axis")
+      ->type_name("C");
+  app->add_option("--latitude", o->log.latitude_deg, "site latitude for --angle-col, deg (default: --gyro's [site])")
+      ->type_name("DEG")
+      ->check(number_in(kLatitudeRange));
   app->add_option("--ramp-reset", o->run.ramp_reset, "reset architecture of the gyro (default: --gyro's, else bipolar)")
       ->check(CLI::IsMember({"wrap", "centered", "bipolar"}));
   // A block of up to 1e12 samples: far beyond any log that fits in memory (three doubles per sample are kept).
-  app->add_option("--block", o->run.block, "samples per block average (default: 1/400 of the log)")
+  app->add_option("--block", o->run.block, "samples per displayed block average (default: 1/400 of the log)")
       ->type_name("N")
       ->check(whole_number_in(1, kMaxAnalyzeBlock));
-  // Blocks within z standard errors count as flat. Beyond 10 se a Gaussian block is never rejected (p < 1e-23)
-  // while the sweep's slope merges into the plateau: a larger z only hides the band (and 1e308 overflowed).
-  app->add_option("--z", o->run.z, "flatness criterion in standard errors, (0, 10]")
-      ->type_name("Z")
-      ->check(number_in(kAnalyzeZRange));
   add_output_options(*app, o->common);
   add_report_options(*app, o->report);
   return {app, [o] { return run_analyze(*o); }};

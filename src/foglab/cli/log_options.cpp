@@ -20,9 +20,15 @@ void add_log_options(CLI::App& app, LogOptions& o, bool with_applied, std::size_
   if (with_applied) {
     app.add_option("--applied-col", o.applied_col, "applied-rate column (default applied_deg_per_h)")->type_name("C");
   }
-  app.add_option("--units", o.units, "rate unit of the log: deg/h, deg/s, rad/s, lsb (default deg/h)")
+  app.add_option("--units", o.units,
+                 "rate unit of columns whose name gives none (rate_deg_per_h, 'rate [dph]' do): deg/h, deg/s, rad/s, "
+                 "lsb (default deg/h)")
       ->type_name("U");
-  app.add_option("--gyro", o.gyro, "gyro configuration, for --units lsb")->type_name("GYRO.toml");
+  app.add_option("--gyro", o.gyro,
+                 with_applied ? "gyro configuration: adds k = tau/T and the LSB size (--units lsb, LSB columns), "
+                                "the default --ramp-reset and --latitude; the band, bias and T come from the log alone"
+                              : "gyro configuration, for --units lsb")
+      ->type_name("GYRO.toml");
   // kLogRateHzRange (procedures/rate_log.hpp).
   app.add_option("--rate-hz", o.rate_hz, "nominal sample rate, for a missing or jittered time column")
       ->type_name("F")

@@ -1,7 +1,7 @@
 // Any result with a visit() (core/result_field.hpp) as the text summary of a command: one line per field marked
 // `summary`, "  <doc padded>  <value> <unit>", doubles to the field's significant digits, in visiting order. A
-// nested result marked `summary` contributes its own summary lines. Empty optionals read "none". A double with an
-// sd (ResultField::sd >= 0) reads "value ± sd", the sd to 2 significant digits.
+// nested result marked `summary` contributes its own summary lines. Empty optionals read "none". A double (or a set
+// optional double) with an sd (ResultField::sd >= 0) reads "value ± sd", the sd to 2 significant digits.
 #pragma once
 
 #include <array>
@@ -63,6 +63,10 @@ struct TextVisitor {
       std::string text = value_text(value, f);
       if constexpr (std::is_floating_point_v<T>) {
         if (f.sd >= 0.0) text += fmt::format(" ± {:.2g}", f.scale * f.sd);
+      } else if constexpr (IsOptional<T>::value) {
+        if constexpr (std::is_floating_point_v<typename T::value_type>) {
+          if (value && f.sd >= 0.0) text += fmt::format(" ± {:.2g}", f.scale * f.sd);
+        }
       }
       *out += fmt::format("  {:<30} {}{}{}\n", label, text, f.unit.empty() ? "" : " ", f.unit);
     }

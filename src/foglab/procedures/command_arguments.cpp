@@ -53,13 +53,11 @@ AllanOptions allan_options_from(const AllanArguments& o) {
 
 AnalyzeOptions analyze_options_from(const AnalyzeArguments& o) {
   AnalyzeOptions a;
-  if (!o.ramp_reset.empty()) a.ramp_reset = parse_enum<LockArchitecture>(o.ramp_reset, "--ramp-reset");
+  if (!o.ramp_reset.empty()) a.ramp_reset = parse_enum<RampReset>(o.ramp_reset, "--ramp-reset");
   if (o.block != 0 && !(o.block >= 1 && o.block <= kMaxAnalyzeBlock)) {
     throw InputError(fmt::format("--block: must be a whole number in [1, {}] (got '{}')", kMaxAnalyzeBlock, o.block));
   }
   a.block_samples = static_cast<std::size_t>(o.block);
-  check_number_in(o.z, "--z", kAnalyzeZRange);
-  a.z = o.z;
   return a;
 }
 

@@ -66,17 +66,13 @@ struct AllanArguments {
 inline constexpr NumberRange kAllanConfidenceRange{.min = 0.0, .max = 0.999999, .min_open = true};
 AllanOptions allan_options_from(const AllanArguments& arguments);
 
-// `analyze`: the reset architecture ("" : the gyro's, else bipolar), samples per block (0: 1/400 of the log; at most
-// 1e12, far beyond any log that fits in memory), and the flatness criterion z: blocks within z standard errors count
-// as flat; beyond 10 a Gaussian block is never rejected (p < 1e-23) while the sweep's slope merges into the plateau,
-// so a larger z only hides the band (and 1e308 overflowed).
+// `analyze`: the reset architecture ("" : the gyro's, else bipolar) and the samples per displayed block (0: 1/400 of
+// the log; at most 1e12, far beyond any log that fits in memory).
 struct AnalyzeArguments {
   std::string ramp_reset;
   std::int64_t block = 0;
-  double z = 4.0;
 };
 inline constexpr std::int64_t kMaxAnalyzeBlock = 1'000'000'000'000;
-inline constexpr NumberRange kAnalyzeZRange{.min = 0.0, .max = 10.0, .min_open = true};
 AnalyzeOptions analyze_options_from(const AnalyzeArguments& arguments);
 
 // `board`: the procedure; for the paper's, the pairs (one target/injector pair, all six, or by default (0, 1),

@@ -186,7 +186,7 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
 // Whether the fit is a measurement (r.fit_ok, else r.fit_failure says why), with the half width's sd: the fit's
 // edges inside the swept input, finite uncertainties, residuals no larger than the record's noise allows; whatever
 // it did, the numbers written stay finite.
-void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
+void judge_fit(DeadbandResult& r, const SweptLoopModel& model, bool fit_ks_factor) {
   r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
@@ -196,8 +196,13 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
   if (r.fit_ok) {
     double lo_p = 0.0;
     double hi_p = 0.0;
-    model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
+    model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s, r.fit.params.ks_factor},
+                        lo_p, hi_p);
     r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
+    // With K_s fitted too, the band's width is the span s / g, whose sd is the fit's.
+    if (fit_ks_factor) {
+      r.fit_half_width_sd_rad_per_s = 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s) * r.fit.span_rel_sd;
+    }
     if (r.fit_model == FitModel::kNoiseAware) {
       // The exit from lock (and, as a stand-in of the same physics, the entry) comes at a random time with the
       // standard deviation sigma_t of the density model's first-reset time; either moves the edge the fit reads by
@@ -257,10 +262,14 @@ SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions&
   const auto per_block = std::max<std::int64_t>(1, std::llround(block / period));
   block = static_cast<double>(per_block) * period;
 
+  // A turntable run's trace also has the table angle: the axis azimuth 90 - span / 2 + W t (run_deadband's table).
+  const bool table = o.method == DeadbandMethod::kTurntable;
   std::unique_ptr<TraceWriter> trace;
   if (!o.trace_path.empty()) {
-    trace = make_trace_writer(o.trace_path, {{"time_s"}, {"rate_deg_per_h"}, {"applied_deg_per_h"},
-                                             {"injected_deg_per_h"}, {"ramp_phase_rad"}, {"resets", true}});
+    std::vector<TraceColumn> columns{{"time_s"},        {"rate_deg_per_h"}, {"applied_deg_per_h"},
+                                     {"injected_deg_per_h"}, {"ramp_phase_rad"}, {"resets", true}};
+    if (table) columns.push_back({"table_angle_deg"});
+    trace = make_trace_writer(o.trace_path, columns);
   }
   SweepRecord rec;
   rec.block_s = block;
@@ -273,8 +282,8 @@ SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions&
     if (trace) {
       const double row[] = {s.time_s, rad_per_s_to_deg_per_h(s.rate_rad_per_s), rad_per_s_to_deg_per_h(input),
                             rad_per_s_to_deg_per_h(s.injected_rad_per_s), s.ramp_phase_rad,
-                            static_cast<double>(s.resets)};
-      trace->write_row(row);
+                            static_cast<double>(s.resets), 90.0 - 0.5 * o.span_deg + o.table_rate_deg_per_s * s.time_s};
+      trace->write_row(std::span<const double>(row, table ? 7 : 6));
     }
     sum_in += input;
     sum_out += s.rate_rad_per_s;
@@ -325,7 +334,7 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   return o;
 }
 
-DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method) {
+DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method, bool fit_ks_factor) {
   const DerivedQuantities d = derive(c);
   FOGLAB_CHECK(record.input_rad_per_s.size() == record.size() && record.output_rad_per_s.size() == record.size() &&
                    record.resets.size() == record.size(),
@@ -357,13 +366,13 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   const bool noisy = start.scale > 0.0 &&
                      model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
   if (r.raw.found && start.scale > 0.0) {
-    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100);
+    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100, fit_ks_factor);
   }
   if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {
     model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
     model.prepare_schedule(r.record, r.fit.window.first, r.fit.window.last, r.fit.window.initial_ramp_rad,
                            r.fit.params);
-    r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30);
+    r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30, fit_ks_factor);
     r.fit_model = FitModel::kNoiseAware;
     model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);  // for the exit time's spread below
   }
@@ -371,7 +380,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // The ARW the record's noise shows: sigma_phi = sqrt(2 D tau) per transit time, N = sigma_phi sqrt(tau) / K_s.
   r.arw_estimate_deg_per_sqrt_h =
       std::sqrt(2.0 * r.diffusion_rad2_per_s * d.tau_s) * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
-  judge_fit(r, model);
+  judge_fit(r, model, fit_ks_factor);
   if (r.fit_ok) {
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
     r.upper_rad_per_s = r.fit_upper_rad_per_s;

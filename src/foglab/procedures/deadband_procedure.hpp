@@ -36,7 +36,10 @@ DeadbandResult run_deadband(const GyroConfig& config, const DeadbandOptions& opt
 template <class Engine>
 SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions& o);
 
-// Steps 1 and 2 on a record already taken (also for the analysis of logs).
-DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method);
+// Steps 1 and 2 on a record already taken (also for the analysis of logs). fit_ks_factor: the config is a log's
+// stand-in (log_gyro.hpp), whose tau and K_s are not known: the fit frees K_s too (SweptModelParams::ks_factor), so
+// that the band and T = tau / k are fitted apart.
+DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method,
+                             bool fit_ks_factor = false);
 
 }  // namespace foglab

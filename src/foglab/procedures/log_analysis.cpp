@@ -2,31 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <fmt/format.h>
 
-#include "foglab/analysis/zero_output_interval.hpp"
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
-#include "foglab/plant/crosstalk.hpp"
+#include "foglab/procedures/deadband_procedure.hpp"
+#include "foglab/procedures/log_gyro.hpp"
+#include "foglab/procedures/scale_factor_fit.hpp"
 #include "foglab/procedures/zero_output.hpp"
 
 namespace foglab {
 namespace {
-
-LockArchitecture architecture_of(const AnalyzeOptions& o, const GyroConfig* gyro) {
-  if (o.ramp_reset) return *o.ramp_reset;
-  if (gyro) {
-    switch (gyro->loop.ramp_reset) {
-      case RampReset::kWrap: return LockArchitecture::kWrap;
-      case RampReset::kCentered: return LockArchitecture::kCentered;
-      case RampReset::kBipolar: return LockArchitecture::kBipolar;
-    }
-  }
-  return LockArchitecture::kBipolar;
-}
 
 // A dead band is read from the output against an applied rate that crosses it: a log whose applied rate does not
 // vary is no sweep (a static log is for `foglab allan`). The zero-output interval is a run of blocks around a seed
@@ -48,92 +36,6 @@ void check_log(const SweepLog& log, const AnalyzeOptions& o) {
     throw InputError(fmt::format("--block: {} samples per block leave fewer than 3 blocks of the log's {} samples",
                                  o.block_samples, log.size()));
   }
-}
-
-// The log as the dead-band procedures record a sweep: block means of about 3000 blocks (procedures/sweep_record.hpp),
-// with the resets per block when the log counts them. A `deadband --out` trace gives back deadband's own record.
-SweepRecord record_of(const SweepLog& s) {
-  const std::size_t m = std::max<std::size_t>(1, s.size() / 3000);
-  SweepRecord rec;
-  const double dt = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
-  rec.block_s = dt * static_cast<double>(m);
-  const bool resets = s.resets.size() == s.size();
-  for (std::size_t b = 0; b + m <= s.size(); b += m) {
-    double t = 0.0, in = 0.0, out = 0.0;
-    std::int64_t count = 0;
-    for (std::size_t i = b; i < b + m; ++i) {
-      t += s.time_s[i];
-      in += s.applied_rad_per_s[i];
-      out += s.output_rad_per_s[i];
-      if (resets) count += s.resets[i];
-    }
-    rec.time_s.push_back(t / static_cast<double>(m));
-    rec.input_rad_per_s.push_back(in / static_cast<double>(m));
-    rec.output_rad_per_s.push_back(out / static_cast<double>(m));
-    if (resets) rec.resets.push_back(count);
-  }
-  return rec;
-}
-
-// With a phase-domain crosstalk model: the dead-band procedures' own analysis on the record. The procedures'
-// reading bounds the lock by the ramp's resets: a log without a `resets` column takes the log-only fit.
-std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, const SweepLog& s,
-                                                  const SweepRecord& record) {
-  if (!has_phase_crosstalk(config.crosstalk) || s.size() < 64 || s.resets.size() != s.size()) return std::nullopt;
-  DeadbandResult r = analyze_sweep(config, record, DeadbandMethod::kInjected);
-  if (!r.fit_ok) return std::nullopt;
-  return r;
-}
-
-// The seeds of the log-only fit from the zero-output interval: the exit edge is where the lock broke less the lag
-// of u behind -Omega_in (the plateau); the entry edge is near the applied rate of the last reset before lock (the
-// reset period diverges at the edge).
-SweptLockParams fit_guess(const SweepLog& s, std::span<const Block> blocks, const ZeroOutputInterval& zone,
-                          LockArchitecture arch) {
-  const double sign = zone.sweep_rate_rad_per_s2 >= 0.0 ? 1.0 : -1.0;
-  const double exit_edge = (sign > 0.0 ? zone.upper_rad_per_s : zone.lower_rad_per_s) - zone.plateau_rad_per_s;
-  double entry_edge = sign > 0.0 ? zone.lower_rad_per_s : zone.upper_rad_per_s;
-  const SweepStart last = find_sweep_start(s.output_rad_per_s, blocks[zone.first_block].first,
-                                           0.5 * (zone.upper_rad_per_s - zone.lower_rad_per_s), sign, 1);
-  if (last.after_reset) entry_edge = s.applied_rad_per_s[last.first_sample - 1];
-  const double lo = std::min(entry_edge, exit_edge), hi = std::max(entry_edge, exit_edge);
-  SweptLockParams guess;
-  const double width = hi - lo;
-  guess.span_rad_per_s = std::max(arch == LockArchitecture::kBipolar ? 0.5 * width : width, deg_per_h_to_rad_per_s(1e-12));
-  guess.bias_rad_per_s = arch == LockArchitecture::kWrap ? -hi : -0.5 * (hi + lo);
-  const double duration = blocks[zone.first_block + zone.blocks - 1].time_s - blocks[zone.first_block].time_s;
-  const double tc = zone.sweep_rate_rad_per_s2 != 0.0 ? zone.plateau_rad_per_s / zone.sweep_rate_rad_per_s2 : 0.0;
-  guess.time_constant_s = tc > 0.0 && tc < duration ? tc : std::max(duration / 50.0, 1e-6);
-  return guess;
-}
-
-// The log-only fit of the exact swept model, seeded by the interval. It starts after the third-, second- or last
-// reset before lock: the earlier, the more the entry edge is measured, but the more the sawtooth's phase can trap
-// the fit. Keep the one whose window fits best, a converged one first.
-std::optional<SweptLockFit> fit_log_only(const SweepLog& s, std::span<const Block> blocks,
-                                         const ZeroOutputInterval& zone, LockArchitecture arch,
-                                         std::size_t block_size) {
-  const SweptLockParams guess = fit_guess(s, blocks, zone, arch);
-  const double sign = zone.sweep_rate_rad_per_s2 >= 0.0 ? 1.0 : -1.0;
-  const std::size_t end = find_sweep_end(s.output_rad_per_s, blocks[zone.first_block + zone.blocks - 1].first +
-                                                                 block_size - 1, guess.span_rad_per_s, sign);
-  // Far blocks of ~20 T hold >= 10 reset periods down to 1.3 half-widths from a bipolar band.
-  const double period = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
-  const auto far_block = static_cast<std::size_t>(std::max(1.0, std::round(20.0 * guess.time_constant_s / period)));
-  std::optional<SweptLockFit> fit;
-  for (int resets = 3; resets >= 1; --resets) {
-    const SweepStart start = find_sweep_start(s.output_rad_per_s, blocks[zone.first_block].first, guess.span_rad_per_s, sign,
-                                              resets);
-    if (start.first_sample + 10 > end) continue;
-    SweptLockFit f = fit_swept_lock(s.time_s, s.applied_rad_per_s, s.output_rad_per_s, arch, guess, start, end,
-                                    far_block);
-    // A converged fit beats one that is not (whose residual, over a shorter window, is no comparison).
-    const bool better = !fit || (f.converged && !fit->converged) ||
-                        (f.converged == fit->converged && f.residual_rms_rad_per_s < fit->residual_rms_rad_per_s);
-    if (!f.failed && better) fit = f;
-    if (!start.after_reset) break;
-  }
-  return fit;
 }
 
 // Without a band: the straight line output = (1 + eps)(applied + bias).
@@ -160,63 +62,10 @@ Line fit_line(const SweepLog& s) {
   return {gain - 1.0, gain != 0.0 ? (my - gain * ma) / gain : 0.0};
 }
 
-void set_band(AnalyzeResult& r, double lower, double upper, double half_width) {
-  r.lower_rad_per_s = lower;
-  r.upper_rad_per_s = upper;
-  r.half_width_rad_per_s = half_width;
-  r.center_rad_per_s = 0.5 * (lower + upper);
-}
-
-void fill_from_model(AnalyzeResult& r, const DeadbandResult& m) {
-  r.method = AnalyzeMethod::kGyroModelFit;
-  set_band(r, m.lower_rad_per_s, m.upper_rad_per_s, 0.5 * (m.upper_rad_per_s - m.lower_rad_per_s));
-  r.bias_rad_per_s = m.fit.params.bias_rad_per_s;
-  r.scale_factor_error.reset();
-  r.k_estimate = m.k_estimate;
-  r.gyro_model_fit = GyroModelFitResult{m.fit.params.scale,         m.fit.scale_sd,
-                                        m.fit.bias_sd_rad_per_s,     m.fit_half_width_sd_rad_per_s,
-                                        m.k_estimate,                m.fit.residual_rms_rad_per_s,
-                                        m.raw.from_resets};
-}
-
-void fill_from_fit(AnalyzeResult& r, const SweptLockFit& f, const DerivedQuantities* gyro) {
-  r.method = AnalyzeMethod::kFit;
-  set_band(r, f.lower_rad_per_s, f.upper_rad_per_s, f.half_width_rad_per_s);
-  r.bias_rad_per_s = f.value.bias_rad_per_s;
-  r.scale_factor_error = f.value.scale_error;
-  LogFitResult out;
-  out.lower_sigma_rad_per_s = f.lower_sigma_rad_per_s;
-  out.upper_sigma_rad_per_s = f.upper_sigma_rad_per_s;
-  out.half_width_sigma_rad_per_s = f.half_width_sigma_rad_per_s;
-  out.bias_sigma_rad_per_s = f.sigma.bias_rad_per_s;
-  out.scale_factor_error_sigma = f.sigma.scale_error;
-  out.time_constant_s = f.value.time_constant_s;
-  out.time_constant_sigma_s = f.sigma.time_constant_s;
-  LogFitDetails& d = out.details;
-  d.converged = f.converged;
-  d.iterations = f.iterations;
-  d.residual_rms_rad_per_s = f.residual_rms_rad_per_s;
-  d.span_rad_per_s = f.value.span_rad_per_s;
-  d.first_sample = f.start.first_sample;
-  d.end_sample = f.end;
-  d.samples_fitted = f.samples_fitted;
-  d.far_blocks = f.far_blocks;
-  d.starts = f.start.after_reset ? FitStart::kAfterReset : FitStart::kLocked;
-  if (f.start.after_reset) d.reset_time_s = f.value.start_time_s;
-  r.fit = out;
-  if (gyro) {
-    // h = 2 pi k / K_s and T = tau / k.
-    r.k_estimate = f.value.span_rad_per_s * gyro->sagnac_scale_s / kTwoPi;
-    r.k_from_time_constant = gyro->tau_s / f.value.time_constant_s;
-  }
-  r.log_fit = f;
-}
-
-// The zero-output reading of the record (procedures/zero_output.hpp), the one `deadband` reports for the same record.
-// Its plateau is the median of the run's central half: standard error sqrt(pi / 2) sigma_block / sqrt(blocks).
-std::optional<ZeroOutputResult> zero_output_result(const SweepRecord& record, double z, const DerivedQuantities* gyro) {
-  const ZeroOutputReading reading = read_zero_output(record);
-  if (!reading.found) return std::nullopt;
+// The zero-output reading of the record, the one `deadband` reports for the same record. Its plateau is the median
+// of the run's central half: standard error sqrt(pi / 2) sigma_block / sqrt(blocks).
+ZeroOutputResult zero_output_result(const ZeroOutputReading& reading, const SweepRecord& record,
+                                    const DerivedQuantities* gyro) {
   ZeroOutputResult out;
   out.lower_rad_per_s = reading.lower_rad_per_s;
   out.upper_rad_per_s = reading.upper_rad_per_s;
@@ -226,13 +75,81 @@ std::optional<ZeroOutputResult> zero_output_result(const SweepRecord& record, do
   out.blocks = static_cast<std::size_t>(std::max(run, 1.0));
   const double central = std::max(1.0, run - 2.0 * std::floor(run / 4.0));
   out.plateau_se_rad_per_s = std::sqrt(kPi / 2.0) * reading.noise_rad_per_s / std::sqrt(central);
-  out.z = z;
   if (gyro && reading.plateau_rad_per_s != 0.0) {
     out.k_from_plateau = gyro->tau_s * reading.sweep_rate_rad_per_s2 / reading.plateau_rad_per_s;
   }
   out.start_s = reading.start_s;
   out.end_s = reading.end_s;
   return out;
+}
+
+// T from the plateau: locked, the output is T dOmega/dt (0 when the plateau is not of the sweep's sign).
+double plateau_time_constant(const ZeroOutputReading& z) {
+  const double t = z.sweep_rate_rad_per_s2 != 0.0 ? z.plateau_rad_per_s / z.sweep_rate_rad_per_s2 : 0.0;
+  return t > 0.0 && std::isfinite(t) ? t : 0.0;
+}
+
+// The procedures' analysis on the stand-in gyro of the log (log_gyro.hpp), its K_s fitted too.
+DeadbandResult stand_in_analysis(const SweepRecord& record, const GyroConfig& stand_in) {
+  return analyze_sweep(stand_in, record, DeadbandMethod::kInjected, /*fit_ks_factor=*/true);
+}
+
+void fill_fit(AnalyzeResult& out, const DeadbandResult& m, double plateau_tc) {
+  LogFitResult f;
+  f.ok = m.fit_ok;
+  f.failure = m.fit_failure;
+  f.model = m.fit_model;
+  f.iterations = m.fit.iterations;
+  f.residual_rms_rad_per_s = m.fit.residual_rms_rad_per_s;
+  const SweepRecord& rec = m.record;
+  if (rec.size() > 0 && m.fit.window.last > m.fit.window.first) {
+    f.window_start_s = rec.time_s[m.fit.window.first] - 0.5 * rec.block_s;
+    f.window_end_s = rec.time_s[m.fit.window.last - 1] + 0.5 * rec.block_s;
+  }
+  f.arw_estimate_deg_per_sqrt_h = m.arw_estimate_deg_per_sqrt_h;
+  f.plateau_time_constant_s = plateau_tc;
+  f.ks_factor = m.fit.params.ks_factor;
+  out.fit = f;
+}
+
+// The band, bias and T of the procedures' analysis with their sds (T = tau / s of the stand-in, s its fitted scale).
+void fill_band(AnalyzeResult& out, const DeadbandResult& m) {
+  out.method = m.source == BandSource::kFit ? AnalyzeMethod::kFit : AnalyzeMethod::kZeroOutput;
+  const double half = m.half_width_rad_per_s();
+  out.lower_rad_per_s = m.lower_rad_per_s;
+  out.upper_rad_per_s = m.upper_rad_per_s;
+  out.half_width_rad_per_s = half;
+  out.center_rad_per_s = m.center_rad_per_s();
+  out.bias_rad_per_s = -m.center_rad_per_s();
+  out.half_width_sd_rad_per_s = m.half_width_sd_rad_per_s;
+  out.center_sd_rad_per_s = m.center_sd_rad_per_s;
+  out.lower_sd_rad_per_s = m.lower_sd_rad_per_s;
+  out.upper_sd_rad_per_s = m.upper_sd_rad_per_s;
+  out.bias_sd_rad_per_s = m.center_sd_rad_per_s;
+  if (m.time_constant_s > 0.0) {
+    out.time_constant_s = m.time_constant_s;
+    out.time_constant_sd_s = m.time_constant_sd_s;
+  }
+  out.resolved = m.resolved;
+}
+
+void fill_record(AnalyzeResult& out, const SweepLog& log, const LogRecord& lr) {
+  out.record_block_s = lr.record.block_s;
+  out.record_blocks = lr.record.size();
+  out.resets = lr.resets;
+  out.segment_start_s = log.time_s[lr.first_sample];
+  out.segment_end_s = log.time_s[lr.end_sample - 1];
+  out.gaps = lr.gaps;
+  if (!lr.gaps.empty()) {
+    out.warnings.push_back(fmt::format("the time column has {} gap(s) (the largest from {:.9g} s); no block spans "
+                                       "one: the analysis reads the longest stretch without one, {:.9g} to {:.9g} s",
+                                       lr.gaps.size(), lr.gaps.front().start_s, out.segment_start_s,
+                                       out.segment_end_s));
+  }
+  if (lr.resets == ResetSource::kNone) {
+    out.warnings.push_back("the log has no resets column and its noise hides the output's reset jumps: the "
+                           "zero-output reading uses the output's slope and the fit the whole record");
+  }
 }
 
 }  // namespace
@@ -242,43 +159,51 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
   AnalyzeResult r;
   r.log = log.source;
   r.samples = log.size();
-  r.ramp_reset = architecture_of(options, gyro);
+  r.ramp_reset = options.ramp_reset ? *options.ramp_reset : gyro ? gyro->loop.ramp_reset : RampReset::kBipolar;
   r.block_size = options.block_samples > 0 ? options.block_samples : std::max<std::size_t>(1, log.size() / 400);
   r.blocks = block_averages(log.time_s, log.applied_rad_per_s, log.output_rad_per_s, r.block_size);
-  const auto zone = zero_output_interval(r.blocks, options.z);
   std::optional<DerivedQuantities> derived;
   if (gyro) derived = derive(*gyro);
   const DerivedQuantities* d = derived ? &*derived : nullptr;
 
-  // The gyro-model analysis first: when it fits, the slower log-only fit is not needed.
-  const SweepRecord record = record_of(log);
-  if (gyro) r.gyro_model = gyro_model_analysis(*gyro, log, record);
-  std::optional<SweptLockFit> fit;
-  if (zone && !r.gyro_model) fit = fit_log_only(log, r.blocks, *zone, r.ramp_reset, r.block_size);
-  if (r.gyro_model) {
-    fill_from_model(r, *r.gyro_model);
-  } else if (fit) {
-    fill_from_fit(r, *fit, d);
-  } else {
+  const LogRecord lr = record_of_log(log);
+  fill_record(r, log, lr);
+  const ZeroOutputReading raw = read_zero_output(lr.record);
+  r.found = raw.found;
+  double plateau_tc = plateau_time_constant(raw);
+  if (!raw.found) {
     const Line line = fit_line(log);
     r.method = AnalyzeMethod::kLine;
     r.bias_rad_per_s = line.bias_rad_per_s;
     r.scale_factor_error = line.scale_error;
+    return r;
   }
-  r.zero_output_interval = zero_output_result(record, options.z, d);
+  const ZeroOutputResult zone = zero_output_result(raw, lr.record, d);
+  r.zero_output_interval = zone;
+  // The stand-in's start: T from the plateau (else a fiftieth of the locked run), h the reading's less its exit lag.
+  const double tc0 = plateau_tc > 0.0 ? plateau_tc : std::max(lr.record.block_s, (raw.end_s - raw.start_s) / 50.0);
+  const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
+  const double half0 = std::max(0.25 * raw_half, raw_half - 0.5 * std::abs(raw.sweep_rate_rad_per_s2) * tc0);
+  GyroConfig stand_in = log_gyro(r.ramp_reset, half0, tc0);
+  DeadbandResult m = stand_in_analysis(lr.record, stand_in);
+  fill_fit(r, m, plateau_tc);
+  fill_band(r, m);
+  if (const auto eps = fit_scale_factor(log, lr.reset_samples, lr.record, *r.half_width_rad_per_s, r.bias_rad_per_s,
+                                        r.time_constant_s.value_or(tc0), r.ramp_reset)) {
+    r.scale_factor_error = eps->error;
+    r.scale_factor_error_sd = eps->error_sd;
+  }
+  if (d && r.time_constant_s) {
+    r.k_estimate = d->tau_s / *r.time_constant_s;
+    r.k_sd = *r.k_estimate * r.time_constant_sd_s.value_or(0.0) / *r.time_constant_s;
+  }
+  if (m.source != BandSource::kFit) {
+    r.warnings.push_back(fmt::format("the swept-model fit failed{}; the band reported is the zero-output reading",
+                                     m.fit_failure.empty() ? "" : ": " + m.fit_failure));
+  }
+  r.procedure = std::move(m);
+  r.stand_in = std::move(stand_in);
   return r;
-}
-
-std::vector<double> log_fit_model_curve(const SweepLog& log, const AnalyzeResult& r) {
-  if (!r.log_fit) return {};
-  const SweptLockFit& f = *r.log_fit;
-  const std::vector<double> predicted =
-      swept_lock_model(f.value, r.ramp_reset, log.time_s, log.applied_rad_per_s, f.start);
-  std::vector<double> out(log.size(), std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t i = f.start.first_sample; i < std::min(f.end, log.size()) && !predicted.empty(); ++i) {
-    out[i] = predicted[i - f.start.first_sample];
-  }
-  return out;
 }
 
 }  // namespace foglab

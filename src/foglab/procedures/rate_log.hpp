@@ -38,6 +38,8 @@ inline constexpr std::size_t kDefaultAnalyzeMaxRows = 20'000'000;
 // A gyro log's sample rate: from one sample per 11.6 days (1e-6 Hz, a drift log) to 1e8 Hz (a 10 ns transit time, a
 // 2 m coil, sampled every transit time). Outside, the sample times n / F overflow or underflow.
 inline constexpr NumberRange kLogRateHzRange{.min = 1e-6, .max = 1e8, .unit = "Hz"};
+// analyze --latitude: a site on the earth.
+inline constexpr NumberRange kLatitudeRange{.min = -90.0, .max = 90.0, .unit = "deg"};
 
 struct LogOptions {
   std::string path;
@@ -49,6 +51,8 @@ struct LogOptions {
   double rate_hz = 0.0;     // nominal sample rate, 0 = from the time column
   std::size_t max_rows = kDefaultMaxLogRows;
   std::string profile;      // analyze: a file of time_s, applied_deg_per_h instead of an applied column
+  std::string angle_col;    // analyze: a turntable's table angle (deg), when the log has no applied column
+  std::optional<double> latitude_deg;  // analyze: the site's latitude for the table angle (default: --gyro's)
   // Opens the log instead of the file at `path` (which then only names it in messages): arrays the caller holds,
   // as the Python package's (io/array_log_reader.hpp). Everything after opening is the same as for a file.
   std::function<std::unique_ptr<LogReader>()> open;
@@ -61,14 +65,21 @@ ValueBound time_bound();
 // The rate-unit factor to deg/h for `units` (lsb needs a gyro config: InputError without one).
 double unit_to_deg_per_h(const std::string& units, const std::string& gyro_path);
 
-// The reader with its columns selected in the order: rate columns, the applied column (when wanted), resets, time.
+// The reader with its columns selected in the order: rate columns, the applied column (when wanted), resets, the
+// table angle, time. Columns are found by name, or by the role and unit their names say (log_columns.hpp); a unit in
+// a column's name overrides --units for that column.
 struct OpenedLog {
   std::unique_ptr<LogReader> reader;
   std::vector<std::size_t> rate_columns;
   std::optional<std::size_t> applied_column;
   std::optional<std::size_t> resets_column;  // a simulated trace's `resets`, selected after the applied column
+  std::optional<std::size_t> angle_column;   // a turntable's table angle (analyze, without an applied column)
   std::optional<std::size_t> time_column;
-  double to_deg_per_h = 1.0;         // factor from the log's unit
+  double to_deg_per_h = 1.0;         // factor from --units
+  std::vector<double> rate_factors;  // per rate column: to deg/h (its name's unit, else --units)
+  double applied_factor = 1.0;       // to deg/h
+  double angle_factor = 1.0;         // to deg
+  double time_factor = 1.0;          // to s
   double nominal_interval_s = 0.0;   // 1 / rate_hz, or 0
   // What open_rate_log assumed for a log without names (a headerless time, rate pair), for the caller to say; "".
   std::string assumed;
@@ -76,9 +87,12 @@ struct OpenedLog {
 
 OpenedLog open_rate_log(const LogOptions& options, bool want_applied, bool allow_several_rates = true);
 
-// A recorded sweep (`analyze LOG`) as a SweepLog in rad/s: the log's output, its applied rate (the column, or the
+// A recorded sweep (`analyze LOG`) as a SweepLog in rad/s: the log's output, its applied rate (the column; or the
 // profile's time_s, applied_deg_per_h interpolated onto the log's times by stimulus/rate_profile.hpp
-// PiecewiseLinearRate), its times (the column, or rate_hz) and its `resets`. The profile is read under the log's
+// PiecewiseLinearRate; or, from a turntable's table angle az about the vertical, the earth rate on the axis
+//   Omega_e (cos(lat) cos(el) cos(az) + sin(lat) sin(el)) - W sin(el),  W = d az / dt
+// as stimulus/turntable.hpp, lat from latitude_deg or the gyro's [site], el the gyro's [mount] elevation, else 0),
+// its times (the column, or rate_hz) and its `resets`. The profile is read under the log's
 // limits (max_rows, the rate and time bounds). InputError for fewer than 30 samples.
 SweepLog read_sweep_log(const LogOptions& options);
 

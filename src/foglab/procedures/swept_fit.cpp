@@ -46,8 +46,18 @@ bool scaled_inverse(const Eigen::Matrix<double, N, N>& a, Eigen::Matrix<double, 
 
 }  // namespace
 
-SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial,
-                         FitWindow w, double noise_rad_per_s, int max_iterations) {
+namespace {
+
+// The fit with N parameters: scale, bias, (with N = 4) the K_s factor g, and last the initial ramp.
+template <int N>
+SweptFit fit_n(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial, FitWindow w,
+               double noise_rad_per_s, int max_iterations) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  constexpr int kRamp = N - 1;
+  const auto params_of = [](const Vec& v) {
+    return SweptModelParams{v[0], v[1], N == 4 ? v[2] : 1.0};
+  };
   w.last = std::min(w.last, rec.size());
   SweptFit fit;
   fit.window = w;
@@ -55,27 +65,34 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   if (w.last < w.first + 3) return fit;
   const auto n = static_cast<Eigen::Index>(w.last - w.first);
   const Eigen::Map<const Eigen::VectorXd> data(rec.output_rad_per_s.data() + w.first, n);
-  auto eval = [&](const Eigen::Vector3d& v) {
-    const std::vector<double> p = model.predict(rec, {v[0], v[1]}, w.first, w.last, v[2]);
+  auto eval = [&](const Vec& v) {
+    const std::vector<double> p = model.predict(rec, params_of(v), w.first, w.last, v[kRamp]);
     return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(p.data(), n));
   };
-  const Eigen::Vector3d typical(std::max(std::abs(initial.scale), 1e-30),
-                                std::max(std::abs(initial.bias_rad_per_s), 1e-12), 1e-2);
+  Vec typical;
+  typical[0] = std::max(std::abs(initial.scale), 1e-30);
+  typical[1] = std::max(std::abs(initial.bias_rad_per_s), 1e-12);
+  if constexpr (N == 4) typical[2] = 1e-2;
+  typical[kRamp] = 1e-2;
   // Central differences; forward ones for the density model, whose predictions cost 30x more (levenberg_marquardt.hpp).
   const bool forward = model.diffusion() > 0.0;
-  auto jacobian = [&](const Eigen::Vector3d& x, const Eigen::VectorXd& at_x) {
-    std::array<double, 3> h{};
-    for (int j = 0; j < 3; ++j) h[static_cast<std::size_t>(j)] = 1e-4 * std::max(std::abs(x[j]), typical[j]);
-    auto predict = [&](const Eigen::Vector3d& v, Eigen::VectorXd& out) {
+  auto jacobian = [&](const Vec& x, const Eigen::VectorXd& at_x) {
+    std::array<double, N> h{};
+    for (int j = 0; j < N; ++j) h[static_cast<std::size_t>(j)] = 1e-4 * std::max(std::abs(x[j]), typical[j]);
+    auto predict = [&](const Vec& v, Eigen::VectorXd& out) {
       out = eval(v);
       return true;
     };
-    Eigen::MatrixXd jac(n, 3);
-    lm::jacobian<3>(predict, x, h, forward ? &at_x : nullptr, jac);
+    Eigen::MatrixXd jac(n, N);
+    lm::jacobian<N>(predict, x, h, forward ? &at_x : nullptr, jac);
     return jac;
   };
 
-  Eigen::Vector3d x(initial.scale, initial.bias_rad_per_s, w.initial_ramp_rad);
+  Vec x;
+  x[0] = initial.scale;
+  x[1] = initial.bias_rad_per_s;
+  if constexpr (N == 4) x[2] = initial.ks_factor;
+  x[kRamp] = w.initial_ramp_rad;
   Eigen::VectorXd model_out = eval(x);
   const double c_huber = 2.5 * std::max(noise_rad_per_s, 1e-15);
   double cost = huber_cost(data - model_out, c_huber);
@@ -84,14 +101,16 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   for (fit.iterations = 0; fit.iterations < max_iterations; ++fit.iterations) {
     const Eigen::VectorXd res = data - model_out;
     const Eigen::VectorXd wt = huber_weights(res, c_huber);
-    const Eigen::Matrix3d jtj = jac.transpose() * wt.asDiagonal() * jac;
-    const Eigen::Vector3d jtr = jac.transpose() * wt.asDiagonal() * res;
+    const Mat jtj = jac.transpose() * wt.asDiagonal() * jac;
+    const Vec jtr = jac.transpose() * wt.asDiagonal() * res;
     bool improved = false;
     for (int tries = 0; tries < 16 && !improved; ++tries) {
-      const Eigen::Vector3d step = lm::damped_step<3>(jtj, jtr, lambda);
-      const Eigen::Vector3d xo = x;
-      Eigen::Vector3d xn = x + step;
-      xn[2] = std::clamp(xn[2], w.initial_ramp_rad - w.initial_ramp_span_rad, w.initial_ramp_rad + w.initial_ramp_span_rad);
+      const Vec step = lm::damped_step<N>(jtj, jtr, lambda);
+      const Vec xo = x;
+      Vec xn = x + step;
+      xn[kRamp] = std::clamp(xn[kRamp], w.initial_ramp_rad - w.initial_ramp_span_rad,
+                             w.initial_ramp_rad + w.initial_ramp_span_rad);
+      if constexpr (N == 4) xn[2] = std::max(xn[2], 1e-3);  // K_s stays positive
       const Eigen::VectorXd trial = eval(xn);
       const double c = huber_cost(data - trial, c_huber);
       if (std::isfinite(c) && c < cost) {
@@ -103,10 +122,11 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
         improved = true;
         // Converged when the step is a hundredth of each parameter's standard error (sigma^2 (J^T W J)^-1, sigma^2
         // from the cost), or the cost stops moving.
-        const Eigen::Vector3d se =
-            (2.0 * cost / std::max(1.0, static_cast<double>(n) - 3.0) * jtj.inverse().diagonal()).cwiseAbs().cwiseSqrt();
+        const Vec se = (2.0 * cost / std::max(1.0, static_cast<double>(n) - N) * jtj.inverse().diagonal())
+                           .cwiseAbs()
+                           .cwiseSqrt();
         bool small = true;
-        for (int j = 0; j < 3; ++j) small = small && std::abs(xn[j] - xo[j]) <= 1e-2 * se[j];
+        for (int j = 0; j < N; ++j) small = small && std::abs(xn[j] - xo[j]) <= 1e-2 * se[j];
         if (gain < 1e-12 || small) fit.converged = true;
       } else {
         lambda *= 10.0;
@@ -118,18 +138,18 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
     }
     jac = jacobian(x, model_out);
   }
-  fit.params = {x[0], x[1]};
+  fit.params = params_of(x);
   const Eigen::VectorXd res = data - model_out;
   fit.residual_rms_rad_per_s = std::sqrt(res.squaredNorm() / static_cast<double>(n));
-  fit.window.initial_ramp_rad = x[2];
+  fit.window.initial_ramp_rad = x[kRamp];
   // The M-estimator's sandwich covariance A^-1 B A^-1: A = sum psi'(r_i) J_i J_i^T (psi' = 1 within Huber's threshold,
   // 0 beyond), B the long-run covariance of the scores g_i = psi(r_i) J_i with Bartlett weights 1 - l / (L + 1) up
   // to lag L (Newey-West). The residuals are not independent: the ramp's noise is correlated over the lock time
   // constant tau / (s max|e0'|), and with noise the exit from lock comes at a random time, which moves a whole run
   // of blocks. L spans twice that time constant (at least 5 blocks, at most half the window).
   const Eigen::MatrixXd j = jacobian(x, model_out);
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Eigen::MatrixXd g(n, 3);
+  Mat a = Mat::Zero();
+  Eigen::MatrixXd g(n, N);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double r = res[i];
     const bool inside = std::abs(r) <= c_huber;
@@ -139,31 +159,45 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   const double t_lock = model.lock_time_constant_s(x[0]);
   const auto lag_max = static_cast<Eigen::Index>(
       std::clamp(std::ceil(2.0 * t_lock / rec.block_s), 5.0, std::max(5.0, 0.5 * static_cast<double>(n))));
-  Eigen::Matrix3d b = g.transpose() * g;
+  Mat b = g.transpose() * g;
   for (Eigen::Index l = 1; l <= lag_max && l < n; ++l) {
-    const Eigen::Matrix3d c = g.topRows(n - l).transpose() * g.bottomRows(n - l);
+    const Mat c = g.topRows(n - l).transpose() * g.bottomRows(n - l);
     b += (1.0 - static_cast<double>(l) / static_cast<double>(lag_max + 1)) * (c + c.transpose());
   }
   // An initial ramp held at the edge of its range is not a free parameter: leave it out of the covariance.
   const bool pinned = w.initial_ramp_span_rad <= 0.0 ||
-                      std::abs(std::abs(x[2] - w.initial_ramp_rad) - w.initial_ramp_span_rad) < 1e-9 * (1.0 + w.initial_ramp_span_rad);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+                      std::abs(std::abs(x[kRamp] - w.initial_ramp_rad) - w.initial_ramp_span_rad) <
+                          1e-9 * (1.0 + w.initial_ramp_span_rad);
+  Mat cov = Mat::Zero();
   bool invertible = false;
   if (pinned) {
-    Eigen::Matrix2d a_inv;
-    invertible = scaled_inverse<2>(a.topLeftCorner<2, 2>(), a_inv);
-    if (invertible) cov.topLeftCorner<2, 2>() = a_inv * b.topLeftCorner<2, 2>() * a_inv;
+    Eigen::Matrix<double, N - 1, N - 1> a_inv;
+    invertible = scaled_inverse<N - 1>(a.template topLeftCorner<N - 1, N - 1>(), a_inv);
+    if (invertible) cov.template topLeftCorner<N - 1, N - 1>() = a_inv * b.template topLeftCorner<N - 1, N - 1>() * a_inv;
   } else {
-    Eigen::Matrix3d a_inv;
-    invertible = scaled_inverse<3>(a, a_inv);
+    Mat a_inv;
+    invertible = scaled_inverse<N>(a, a_inv);
     if (invertible) cov = a_inv * b * a_inv;
   }
   fit.scale_sd = std::sqrt(std::max(cov(0, 0), 0.0));
   fit.bias_sd_rad_per_s = std::sqrt(std::max(cov(1, 1), 0.0));
+  if constexpr (N == 4) {
+    // The span s / g: var ln(s / g) = var s / s^2 + var g / g^2 - 2 cov(s, g) / (s g).
+    const double rel = cov(0, 0) / (x[0] * x[0]) + cov(2, 2) / (x[2] * x[2]) - 2.0 * cov(0, 2) / (x[0] * x[2]);
+    fit.span_rel_sd = std::sqrt(std::max(rel, 0.0));
+  }
   fit.degenerate = !invertible || !std::isfinite(fit.scale_sd) || !std::isfinite(fit.bias_sd_rad_per_s) ||
-                   !x.allFinite() || !std::isfinite(fit.residual_rms_rad_per_s);
-  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = 0.0;
+                   !std::isfinite(fit.span_rel_sd) || !x.allFinite() || !std::isfinite(fit.residual_rms_rad_per_s);
+  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = fit.span_rel_sd = 0.0;
   return fit;
+}
+
+}  // namespace
+
+SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial,
+                         FitWindow w, double noise_rad_per_s, int max_iterations, bool fit_ks_factor) {
+  return fit_ks_factor ? fit_n<4>(model, rec, initial, w, noise_rad_per_s, max_iterations)
+                       : fit_n<3>(model, rec, initial, w, noise_rad_per_s, max_iterations);
 }
 
 }  // namespace foglab

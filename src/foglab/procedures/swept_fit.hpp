@@ -31,6 +31,7 @@ struct SweptFit {
   SweptModelParams params;
   double scale_sd = 0.0;
   double bias_sd_rad_per_s = 0.0;
+  double span_rel_sd = 0.0;  // with the K_s factor fitted: the relative sd of the span s / g (the band's width)
   double residual_rms_rad_per_s = 0.0;  // of the block means in the window
   FitWindow window;  // with the fitted initial ramp
   int iterations = 0;
@@ -39,8 +40,11 @@ struct SweptFit {
   bool degenerate = false;
 };
 
-// noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it).
+// noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it). fit_ks_factor: also fit the K_s
+// factor g (SweptModelParams::ks_factor; a log's stand-in gyro, whose tau and K_s are not known), from
+// initial.ks_factor; else it is held.
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& record, SweptModelParams initial,
-                         FitWindow window, double noise_rad_per_s, int max_iterations = 100);
+                         FitWindow window, double noise_rad_per_s, int max_iterations = 100,
+                         bool fit_ks_factor = false);
 
 }  // namespace foglab

@@ -70,8 +70,8 @@ bool SweptLoopModel::lock_interval(SweptModelParams p, double& lower, double& up
     for (double& e : c.table_data.error_rad) e *= p.scale;
   const auto band = lock_interval_phase(c);
   if (!band) return false;
-  lower = band->lower_rad / ks_ - p.bias_rad_per_s;
-  upper = band->upper_rad / ks_ - p.bias_rad_per_s;
+  lower = band->lower_rad / (ks_ * p.ks_factor) - p.bias_rad_per_s;
+  upper = band->upper_rad / (ks_ * p.ks_factor) - p.bias_rad_per_s;
   return true;
 }
 
@@ -184,6 +184,9 @@ std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, Sw
   const double spread = locked_spread_rad(diffusion_, reference_scale_);
   const int cells = static_cast<int>(std::clamp(std::ceil(3.0 * span / spread), 128.0, 2048.0));
   const double s = p.scale;
+  // K_s scaled by g, and the diffusion with it (D = sigma_b^2 K_s^2 T_b / (2 tau^2): the block noise is what is known).
+  const double ks = ks_ * p.ks_factor;
+  const double diffusion = diffusion_ * p.ks_factor * p.ks_factor;
   RampDensity density(arch, [&](double r) { return s * shape(r); }, cells, survival_out != nullptr);
   density.set_gaussian(v.initial_ramp_rad, 0.0);
   // Steps: a drift of at most two cells per step (Crank-Nicolson is stable beyond, but smears the sawtooth), 1/20 of
@@ -192,7 +195,7 @@ std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, Sw
   const bool held = schedule_out == nullptr && !schedule_.empty() && schedule_first_ == v.first &&
                     schedule_.size() == v.last - v.first;
   const double t_lock = tau_s_ / std::max(std::abs(reference_scale_) * max_slope_, 1e-30);
-  const double v_max = (ks_ * max_abs_input(v, 0.0) + std::abs(reference_scale_) * max_abs_shape_) / tau_s_;
+  const double v_max = (ks * max_abs_input(v, 0.0) + std::abs(reference_scale_) * max_abs_shape_) / tau_s_;
   auto steps_for = [&](double speed) {
     return sub_steps(v, std::min({2.0 * density.cell_width_rad() / std::max(speed, 1e-30), t_lock / 20.0,
                                   rec.block_s / 2.0}));
@@ -205,7 +208,7 @@ std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, Sw
     int sub = uniform;
     if (held) sub = schedule_[i - v.first];
     if (schedule_out) {
-      const double phi = ks_ * (input_at(rec, t) + p.bias_rad_per_s);
+      const double phi = ks * (input_at(rec, t) + p.bias_rad_per_s);
       sub = std::min(uniform, steps_for(1.5 * density.max_speed_rad_per_s(phi, tau_s_, 1e-3)));
       schedule_out->push_back(sub);
     }
@@ -214,7 +217,7 @@ std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, Sw
     double in_sum = 0.0;
     for (int k = 0; k < sub; ++k) {
       const double in_mid = input_at(rec, t + 0.5 * h) + p.bias_rad_per_s;
-      density.step(ks_ * in_mid, h, tau_s_, diffusion_, steps < 2);
+      density.step(ks * in_mid, h, tau_s_, diffusion, steps < 2);
       ++steps;
       const double e_next = density.mean_error_rad();
       e_sum += 0.5 * (e_prev + e_next);
@@ -222,7 +225,7 @@ std::vector<double> SweptLoopModel::predict_density(const SweptRecordView& v, Sw
       e_prev = e_next;
       t += h;
     }
-    out[i - v.first] = (in_sum + e_sum / ks_) / sub;
+    out[i - v.first] = (in_sum + e_sum / ks) / sub;
     if (survival_out) survival_out->push_back(density.mass());
   }
   return out;
@@ -236,15 +239,16 @@ std::vector<double> SweptLoopModel::predict_deterministic(const SweptRecordView&
   const double block = rec.block_s;
   const RampReset arch = config_.loop.ramp_reset;
   const double max_input = max_abs_input(v, p.bias_rad_per_s);
+  const double ks = ks_ * p.ks_factor;
   // Step: 1/40 of the lock time constant, 1/100 of the fastest reset period, at most 1/4 block.
   const double slope = std::max(std::abs(p.scale) * max_slope_, 1e-30);
   const double t_lock = tau_s_ / slope;
-  const double t_reset = kTwoPi * tau_s_ / std::max(ks_ * max_input, 1e-30);
+  const double t_reset = kTwoPi * tau_s_ / std::max(ks * max_input, 1e-30);
   const int sub = sub_steps(v, std::min({t_lock / 40.0, t_reset / 100.0, block / 4.0}));
   const double h = block / sub;
   auto input = [&](double t) { return input_at(rec, t); };
   auto rhs = [&](double t, double r) {
-    return -(ks_ * (input(t) + p.bias_rad_per_s) + p.scale * shape(r)) / tau_s_;
+    return -(ks * (input(t) + p.bias_rad_per_s) + p.scale * shape(r)) / tau_s_;
   };
   auto rk4 = [&](double t0, double r0, double dt) {
     const double k1 = rhs(t0, r0);
@@ -283,7 +287,7 @@ std::vector<double> SweptLoopModel::predict_deterministic(const SweptRecordView&
       r = rn;
       t += h;
     }
-    out[i - first] = -(tau_s_ / ks_) * ((r + kTwoPi * wraps) - start) / block;
+    out[i - first] = -(tau_s_ / ks) * ((r + kTwoPi * wraps) - start) / block;
   }
   return out;
 }

@@ -26,6 +26,10 @@ namespace foglab {
 struct SweptModelParams {
   double scale = 0.0;           // s
   double bias_rad_per_s = 0.0;  // b
+  // g: the model's K_s is g times the config's, and its diffusion g^2 times the one set (the block noise fixes
+  // D / K_s^2). 1 for a gyro's own config; a log's stand-in (log_gyro.hpp) fits it, so that the band's span
+  // s / (g K_s) and T = tau / s are fitted apart.
+  double ks_factor = 1.0;
 };
 
 // The part of a record a prediction covers: blocks [first, last), the ramp at initial_ramp_rad at the start.

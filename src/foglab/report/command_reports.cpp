@@ -71,7 +71,7 @@ void write_analyze_report(const std::string& path, const SweepLog& log, const An
   if (path.empty()) return;
   write_command_report(path, "analyze", "foglab analyze: " + result.log,
                        gyro ? report_config_json(*gyro) : nlohmann::ordered_json(), j,
-                       log_analysis_charts(log, result, gyro));
+                       log_analysis_charts(log, result));
 }
 
 }  // namespace foglab

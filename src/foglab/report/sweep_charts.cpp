@@ -107,7 +107,7 @@ std::vector<Chart> log_sweep_charts(const LogSweep& s) {
   return charts;
 }
 
-std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult& r, const GyroConfig* gyro) {
+std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult& r) {
   const std::vector<double> time_s = log.time_s;
   const std::vector<double> applied = to_deg_per_h(log.applied_rad_per_s);
   const std::vector<double> output = to_deg_per_h(log.output_rad_per_s);
@@ -121,13 +121,12 @@ std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult&
   if (r.lower_rad_per_s && r.upper_rad_per_s) {
     sweep.band_deg_per_h = {{rad_per_s_to_deg_per_h(*r.lower_rad_per_s), rad_per_s_to_deg_per_h(*r.upper_rad_per_s)}};
   }
-  sweep.model_deg_per_h = to_deg_per_h(log_fit_model_curve(log, r));
   if (r.zero_output_interval) sweep.zero_output_time_s = {{r.zero_output_interval->start_s, r.zero_output_interval->end_s}};
   std::vector<Chart> charts = log_sweep_charts(sweep);
-  if (r.gyro_model && gyro) {
-    for (Chart& c : sweep_charts(*gyro, *r.gyro_model)) {
-      c.id = "gyro-model-" + c.id;
-      c.title = "Gyro-model fit on the log's block means: " + c.title;
+  if (r.procedure && r.stand_in) {
+    for (Chart& c : sweep_charts(*r.stand_in, *r.procedure)) {
+      c.id = "record-" + c.id;
+      c.title = "The swept-model fit on the log's record: " + c.title;
       charts.push_back(std::move(c));
     }
   }

@@ -1,10 +1,10 @@
 // The charts of a dead-band sweep, as in the paper's Fig. 6: the output and the applied (input) rate against time,
 // the zero-output interval shaded, and the output against the applied rate with the dead band shaded and the line
 // output = input; the fitted model (the swept-loop model over its fit window) overlaid on both.
-//  - sweep_charts(): from a dead-band procedure's record of block means (deadband, analyze --gyro);
+//  - sweep_charts(): from a dead-band procedure's record of block means (deadband, analyze);
 //  - log_sweep_charts(): from a log's samples (decimated with min/max envelopes) and block averages (analyze);
-//  - log_analysis_charts(): analyze's charts from its result: log_sweep_charts() with the reported band and the
-//    log-only fit's model, then, for the gyro-model fit, sweep_charts() on the log's block means.
+//  - log_analysis_charts(): analyze's charts from its result: log_sweep_charts() with the reported band, then
+//    sweep_charts() on the log's record (the stand-in gyro's fit: procedures/log_analysis.hpp).
 #pragma once
 
 #include <optional>
@@ -36,6 +36,6 @@ std::vector<Chart> log_sweep_charts(const LogSweep& sweep);
 Chart adaptive_dwell_chart(const AdaptiveSearchResult& search);
 
 // gyro: the configuration the result was computed with (nullptr: none).
-std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult& result, const GyroConfig* gyro);
+std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult& result);
 
 }  // namespace foglab
