@@ -449,7 +449,8 @@ PYBIND11_MODULE(_foglab, m) {
       "analyze",
       [](const py::object& log, const py::object& rate_col, const py::object& time_col, const py::object& applied_col,
          const std::string& units, std::optional<double> rate_hz, const py::object& gyro, const py::object& profile,
-         const std::string& ramp_reset, std::int64_t block, std::optional<std::size_t> max_rows) {
+         const std::string& ramp_reset, std::int64_t block, std::optional<std::size_t> max_rows,
+         const py::object& angle_col, std::optional<double> latitude) {
         const AnalyzeOptions opt = analyze_options_from({ramp_reset, block});
         auto o = std::make_shared<AnalyzeOutcome>();
         if (!gyro.is_none()) o->gyro = gyro_of(gyro);
@@ -457,6 +458,11 @@ PYBIND11_MODULE(_foglab, m) {
         LogOptions lo = log_options(log, rate_col, time_col, applied_col, units, rate_hz, gyro, max_rows, keep);
         if (!max_rows) lo.max_rows = kDefaultAnalyzeMaxRows;
         lo.profile = path_text(profile);
+        lo.angle_col = columns_text(angle_col);
+        if (latitude) {
+          check_number_in(*latitude, "--latitude", kLatitudeRange);
+          lo.latitude_deg = *latitude;
+        }
         const GyroConfig* g = o->gyro ? &*o->gyro : nullptr;
         py::gil_scoped_release release;
         o->log = read_sweep_log(lo);
@@ -467,7 +473,7 @@ PYBIND11_MODULE(_foglab, m) {
       py::arg("applied_col") = py::none(), py::arg("units") = LogOptions{}.units, py::arg("rate_hz") = py::none(),
       py::arg("gyro") = py::none(), py::arg("profile") = py::none(),
       py::arg("ramp_reset") = AnalyzeArguments{}.ramp_reset, py::arg("block") = AnalyzeArguments{}.block,
-      py::arg("max_rows") = py::none(),
+      py::arg("max_rows") = py::none(), py::arg("angle_col") = py::none(), py::arg("latitude") = py::none(),
       doc("Dead band, bias and scale factor from a recorded sweep: a log file, or arrays as allan takes them "
           "(columns time_s, rate_deg_per_h, applied_deg_per_h and resets by default, as in a trace).",
           &cli::register_analyze, "analyze")

@@ -90,18 +90,18 @@ TEST(AnalyzeSweep, FitReturnsTheSimulationsOwnBand) {
   const double sweep = 6.0 * h / duration;  // deg/h per s
   const double model_rel = 3.0 * config.crosstalk.k / config.loop.gain;
   const double model_error = model_rel * h + (1.0 / config.loop.gain) * d.tau_s * sweep;
-  const double tol_lower = 4.0 * j["lower_sigma_deg_per_h"].get<double>() + model_error;
-  const double tol_upper = 4.0 * j["upper_sigma_deg_per_h"].get<double>() + model_error;
+  const double tol_lower = 4.0 * j["lower_sd_deg_per_h"].get<double>() + model_error;
+  const double tol_upper = 4.0 * j["upper_sd_deg_per_h"].get<double>() + model_error;
   EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), lower, tol_lower) << r.out.substr(0, 1500);
   EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), upper, tol_upper);
   EXPECT_NEAR(j["half_width_deg_per_h"].get<double>(), h, 0.5 * (tol_lower + tol_upper));
   EXPECT_NEAR(j["bias_deg_per_h"].get<double>(), 0.0, tol_lower);
   // No scale error was simulated: the output is -<s>/K_s exactly. Budget: the model error relative to h.
   EXPECT_NEAR(j["scale_factor_error_ppm"].get<double>(), 0.0,
-              4.0 * j["scale_factor_error_sigma_ppm"].get<double>() + 1e6 * model_error / h);
+              4.0 * j["scale_factor_error_sd_ppm"].get<double>() + 1e6 * model_error / h);
   // tau / k from the fit.
   EXPECT_NEAR(j["time_constant_s"].get<double>(), d.tau_s / config.crosstalk.k,
-              4.0 * j["time_constant_sigma_s"].get<double>() + model_rel * d.tau_s / config.crosstalk.k);
+              4.0 * j["time_constant_sd_s"].get<double>() + model_rel * d.tau_s / config.crosstalk.k);
 
   // The model-free interval. Entering lock takes a few tau/k, so its lower end sits above the static edge by up to
   // ~10 (tau/k) dOmega/dt plus a block. Locked, u trails -Omega_in by the plateau (tau/k) dOmega/dt, so the ramp
@@ -144,8 +144,8 @@ TEST(AnalyzeSweep, DeadbandTraceGivesBackItsBand) {
   const auto j = nlohmann::json::parse(r.out);
   const double sweep = 4.0;
   const double model_error = 3.0 * config.crosstalk.k / config.loop.gain * h + d.tau_s * sweep / config.loop.gain;
-  EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), lower, 4.0 * j["lower_sigma_deg_per_h"].get<double>() + model_error);
-  EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), upper, 4.0 * j["upper_sigma_deg_per_h"].get<double>() + model_error);
+  EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), lower, 4.0 * j["lower_sd_deg_per_h"].get<double>() + model_error);
+  EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), upper, 4.0 * j["upper_sd_deg_per_h"].get<double>() + model_error);
 }
 
 }  // namespace

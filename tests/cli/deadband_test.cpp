@@ -72,14 +72,18 @@ TEST_F(DeadbandCli, WritesTheTraceAtomically) {
 }
 
 TEST_F(DeadbandCli, AnalyzeWithTheGyroGivesBackTheSimulatedBand) {
-  // A self-test trace analysed as a log: with --gyro, analyze runs the procedures' own windowed fit and returns the
-  // closed-form band +-36.306 deg/h (tolerance as in tests/procedures: 2 k / K of the half width plus a block).
+  // A self-test trace analysed as a log: analyze runs the procedures' own windowed fit (on the log's stand-in gyro;
+  // --gyro adds k = tau/T) and returns the closed-form band +-36.306 deg/h (tolerance as in tests/procedures: 2 k / K
+  // of the half width plus a block), and deadband's own zero-output reading of the same record.
   std::string out;
   const std::string csv = (dir_ / "sweep.csv").string();
-  ASSERT_EQ(run("deadband " + gyro_ + " --sweep-rate 28 --out " + csv, &out), 0);
+  ASSERT_EQ(run("deadband " + gyro_ + " --sweep-rate 28 --out " + csv + " --json --no-points", &out), 0);
+  const auto db = nlohmann::json::parse(out);
   ASSERT_EQ(run("analyze " + csv + " --gyro " + gyro_ + " --json", &out), 0);
   const auto j = nlohmann::json::parse(out);
-  EXPECT_EQ(j["method"], "gyro-model fit");
+  EXPECT_EQ(j["method"], "fit");
+  EXPECT_EQ(j["zero_output_interval"]["lower_deg_per_h"].get<double>(), db["zero_output"]["lower_deg_per_h"].get<double>());
+  EXPECT_EQ(j["zero_output_interval"]["upper_deg_per_h"].get<double>(), db["zero_output"]["upper_deg_per_h"].get<double>());
   const double tol = 2.0 * 1e-4 / 0.25 * 36.306 + 28.0 * 6.5 / 3000.0;
   EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), -36.306, tol);
   EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), 36.306, tol);

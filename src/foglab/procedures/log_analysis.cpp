@@ -152,6 +152,52 @@ void fill_record(AnalyzeResult& out, const SweepLog& log, const LogRecord& lr) {
   }
 }
 
+// One pass of the band's analysis on the log: the record, its zero-output reading, the procedures' analysis on the
+// stand-in gyro and the scale-factor error from the linear part.
+struct BandPass {
+  LogRecord record;
+  ZeroOutputReading raw;
+  double plateau_tc = 0.0;
+  GyroConfig stand_in;
+  std::optional<DeadbandResult> analysis;
+  std::optional<ScaleFactorFit> eps;
+};
+
+BandPass band_pass(const SweepLog& log, RampReset arch) {
+  BandPass p;
+  p.record = record_of_log(log);
+  p.raw = read_zero_output(p.record.record);
+  p.plateau_tc = plateau_time_constant(p.raw);
+  if (!p.raw.found) return p;
+  // The stand-in's start: T from the plateau (else a fiftieth of the locked run), h the reading's less its exit lag.
+  const ZeroOutputReading& raw = p.raw;
+  const double tc0 =
+      p.plateau_tc > 0.0 ? p.plateau_tc : std::max(p.record.record.block_s, (raw.end_s - raw.start_s) / 50.0);
+  const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
+  const double half0 = std::max(0.25 * raw_half, raw_half - 0.5 * std::abs(raw.sweep_rate_rad_per_s2) * tc0);
+  p.stand_in = log_gyro(arch, half0, tc0);
+  p.analysis = stand_in_analysis(p.record.record, p.stand_in);
+  const DeadbandResult& m = *p.analysis;
+  const double tc = m.time_constant_s > 0.0 ? m.time_constant_s : tc0;
+  const auto eps_at = [&](double half) {
+    return fit_scale_factor(log, p.record.reset_samples, p.record.record, half, -m.center_rad_per_s(), tc, arch);
+  };
+  p.eps = eps_at(m.half_width_rad_per_s());
+  // m(W) moves with h (by about h / 2 far from a bipolar band): the band's sd is eps's too, added in quadrature.
+  const double sd_h = m.half_width_sd_rad_per_s;
+  const auto hi = eps_at(m.half_width_rad_per_s() + sd_h);
+  const auto lo = eps_at(std::max(0.5 * m.half_width_rad_per_s(), m.half_width_rad_per_s() - sd_h));
+  if (p.eps && hi && lo) p.eps->error_sd = std::hypot(p.eps->error_sd, 0.5 * (hi->error - lo->error));
+  return p;
+}
+
+// The log with its output divided by 1 + eps.
+SweepLog rescaled(const SweepLog& log, double eps) {
+  SweepLog out = log;
+  for (double& y : out.output_rad_per_s) y /= 1.0 + eps;
+  return out;
+}
+
 }  // namespace
 
 AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro) {
@@ -166,32 +212,33 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
   if (gyro) derived = derive(*gyro);
   const DerivedQuantities* d = derived ? &*derived : nullptr;
 
-  const LogRecord lr = record_of_log(log);
-  fill_record(r, log, lr);
-  const ZeroOutputReading raw = read_zero_output(lr.record);
-  r.found = raw.found;
-  double plateau_tc = plateau_time_constant(raw);
-  if (!raw.found) {
+  BandPass pass = band_pass(log, r.ramp_reset);
+  // A scale-factor error beyond 3 of its sds scales the plateau and the sawtooth the band is fitted to: the band is
+  // read again from the output divided by 1 + eps, and eps is the product of the two passes' (1 + eps).
+  double eps_first = 0.0;
+  const bool noisy = pass.analysis && pass.analysis->fit_model == FitModel::kNoiseAware;
+  if (pass.eps && !noisy && std::abs(pass.eps->error) > 3.0 * pass.eps->error_sd) {
+    eps_first = pass.eps->error;
+    BandPass second = band_pass(rescaled(log, eps_first), r.ramp_reset);
+    if (second.analysis && second.analysis->source == BandSource::kFit) pass = std::move(second);
+    else eps_first = 0.0;
+  }
+  fill_record(r, log, pass.record);
+  r.found = pass.raw.found;
+  if (!pass.raw.found) {
     const Line line = fit_line(log);
     r.method = AnalyzeMethod::kLine;
     r.bias_rad_per_s = line.bias_rad_per_s;
     r.scale_factor_error = line.scale_error;
     return r;
   }
-  const ZeroOutputResult zone = zero_output_result(raw, lr.record, d);
-  r.zero_output_interval = zone;
-  // The stand-in's start: T from the plateau (else a fiftieth of the locked run), h the reading's less its exit lag.
-  const double tc0 = plateau_tc > 0.0 ? plateau_tc : std::max(lr.record.block_s, (raw.end_s - raw.start_s) / 50.0);
-  const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
-  const double half0 = std::max(0.25 * raw_half, raw_half - 0.5 * std::abs(raw.sweep_rate_rad_per_s2) * tc0);
-  GyroConfig stand_in = log_gyro(r.ramp_reset, half0, tc0);
-  DeadbandResult m = stand_in_analysis(lr.record, stand_in);
-  fill_fit(r, m, plateau_tc);
+  r.zero_output_interval = zero_output_result(pass.raw, pass.record.record, d);
+  const DeadbandResult& m = *pass.analysis;
+  fill_fit(r, m, pass.plateau_tc);
   fill_band(r, m);
-  if (const auto eps = fit_scale_factor(log, lr.reset_samples, lr.record, *r.half_width_rad_per_s, r.bias_rad_per_s,
-                                        r.time_constant_s.value_or(tc0), r.ramp_reset)) {
-    r.scale_factor_error = eps->error;
-    r.scale_factor_error_sd = eps->error_sd;
+  if (pass.eps) {
+    r.scale_factor_error = (1.0 + eps_first) * (1.0 + pass.eps->error) - 1.0;
+    r.scale_factor_error_sd = (1.0 + eps_first) * pass.eps->error_sd;
   }
   if (d && r.time_constant_s) {
     r.k_estimate = d->tau_s / *r.time_constant_s;
@@ -201,8 +248,8 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
     r.warnings.push_back(fmt::format("the swept-model fit failed{}; the band reported is the zero-output reading",
                                      m.fit_failure.empty() ? "" : ": " + m.fit_failure));
   }
-  r.procedure = std::move(m);
-  r.stand_in = std::move(stand_in);
+  r.procedure = std::move(pass.analysis);
+  r.stand_in = std::move(pass.stand_in);
   return r;
 }
 
