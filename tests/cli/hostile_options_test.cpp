@@ -54,12 +54,11 @@ class HostileOptions : public ::testing::Test {
   test::TempDir dir_{"foglab_hostile_options"};
 };
 
-TEST_F(HostileOptions, AnalyzeZIsAFlatnessCriterionInZeroToTen) {
+TEST_F(HostileOptions, AnalyzeLatitudeIsOnTheEarth) {
   const std::string log = sweep_log(100);
-  for (const char* z : {"1e308", "0", "-1", "nan", "inf", "10.5"}) {
-    expect_refused("analyze " + log + " --z " + z, "--z");
+  for (const char* lat : {"1e308", "-91", "nan", "inf", "90.5"}) {
+    expect_refused("analyze " + log + " --latitude " + lat, "--latitude");
   }
-  EXPECT_EQ(run("analyze " + log + " --z 10 --json").status, 0);
 }
 
 TEST_F(HostileOptions, AnalyzeBlockIsAPositiveCountThatLeavesThreeBlocks) {
