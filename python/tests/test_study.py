@@ -6,6 +6,7 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pytest
 
 import foglab
@@ -55,6 +56,17 @@ def test_cases_are_deterministic(tmp_path):
     assert [c["params"]["loop.gain"] for c in a] == [0.25] * 4 + [0.3] * 4
     ks = [c["params"]["crosstalk.k"] for c in a]
     assert len(set(ks)) == 8 and all(5e-5 < k < 2e-4 for k in ks)
+
+
+def test_the_lot_example_draws_its_lognormal_k():
+    # examples/study_lot.toml: 200 cases, k = 1.6e-7 x exp(N(0, ln 2)). Over 200 draws the mean of ln k has a
+    # standard error ln 2 / sqrt(200) = 0.049 and the sd of ln k a relative one 1 / sqrt(2 x 199) = 5 %: 4 of each.
+    s = st.Study(os.path.join(SRC, "examples", "study_lot.toml"))
+    assert s.cases == 200 and s.options["method"] == "injected"
+    logs = np.log([s.case(i)["params"]["crosstalk.k"] for i in range(s.cases)])
+    assert abs(logs.mean() - np.log(1.6e-7)) < 4 * np.log(2.0) / np.sqrt(200)
+    assert abs(logs.std(ddof=1) / np.log(2.0) - 1.0) < 4 / np.sqrt(2 * 199)
+    assert all(s.case(i)["params"]["noise.arw_deg_per_sqrt_h"] == 0.0003 for i in range(3))
 
 
 def test_serial_one_and_two_workers_agree(tmp_path):
