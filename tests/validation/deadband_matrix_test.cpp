@@ -15,10 +15,17 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/loop/lock_theory.hpp"
+#include "foglab/core/error.hpp"
+#include "foglab/procedures/adaptive_edge_search.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
 
 namespace foglab {
 namespace {
+
+// The crosstalk of a point: linear e = k R (the default), sine e = A sin(R + theta) (A = k, theta = sine_phase_rad),
+// or a table of e(R) = k R + 0.3 k sin R over one ramp period, 256 points (not a straight line: its band
+// [-max e, -min e] and its approach to the edges are the table's own).
+enum class Shape { kLinear, kSine, kTable };
 
 struct MatrixGyro {
   const char* name;
@@ -30,6 +37,8 @@ struct MatrixGyro {
   double k;
   double sigma_r_rad;
   double output_rate_hz;
+  Shape shape = Shape::kLinear;
+  double sine_phase_rad = 0.0;
 };
 
 GyroConfig make_gyro(const MatrixGyro& g) {
@@ -43,6 +52,19 @@ GyroConfig make_gyro(const MatrixGyro& g) {
   c.loop.output_rate_hz = g.output_rate_hz;
   c.crosstalk.model = CrosstalkModel::kLinear;
   c.crosstalk.k = g.k;
+  if (g.shape == Shape::kSine) {
+    c.crosstalk.model = CrosstalkModel::kSine;
+    c.crosstalk.amplitude_rad = g.k;
+    c.crosstalk.phase_rad = g.sine_phase_rad;
+  } else if (g.shape == Shape::kTable) {
+    c.crosstalk.model = CrosstalkModel::kTable;
+    constexpr int n = 256;
+    for (int i = 0; i < n; ++i) {
+      const double r = kTwoPi * i / n;
+      c.table_data.ramp_phase_rad.push_back(r);
+      c.table_data.error_rad.push_back(g.k * r + 0.3 * g.k * std::sin(r));
+    }
+  }
   const DerivedQuantities d = derive(c);
   const double arw_rad_per_sqrt_s = g.sigma_r_rad * std::sqrt(2.0 * g.k * d.tau_s) / d.sagnac_scale_s;
   c.noise.arw_deg_per_sqrt_h = arw_rad_per_sqrt_s * kDegPerRad * 60.0;
@@ -113,6 +135,88 @@ constexpr MatrixGyro kWrap20{"20-bit wrap 5000 m", 5000.0, 0.12, 1550.0, 20, Ram
 constexpr MatrixGyro kBipolar14{"14-bit bipolar 1000 m", 1000.0, 0.08, 1550.0, 14, RampReset::kBipolar, 1e-5, 0.03,
                                 1000.0};
 
+// tau/k of 9.8 ms (a 500 m coil, k = 2.5e-4, band +-579 deg/h: past the horizontal earth rate) and of 306 s (a
+// 5000 m coil, k = 8e-8, band +-0.0128 deg/h); a sine and a table of crosstalk.
+constexpr MatrixGyro kFast12{"12-bit bipolar 500 m, tau/k 10 ms", 500.0, 0.07, 1310.0, 12, RampReset::kBipolar, 2.5e-4,
+                             0.0, 4000.0};
+constexpr MatrixGyro kSlow18{"18-bit bipolar 5000 m, tau/k 300 s", 5000.0, 0.12, 1550.0, 18, RampReset::kBipolar, 8e-8,
+                             0.0, 100.0};
+constexpr MatrixGyro kSine16{"16-bit centered 1000 m, sine", 1000.0, 0.08, 1550.0, 16, RampReset::kCentered, 5e-5, 0.0,
+                             1000.0, Shape::kSine, 0.3};
+constexpr MatrixGyro kTable14{"14-bit wrap 2200 m, table", 2200.0, 0.12, 1550.0, 14, RampReset::kWrap, 1e-5, 0.0, 100.0,
+                              Shape::kTable};
+constexpr MatrixGyro kCompact12Rough{"12-bit centered 500 m, sigma_R 0.2", 500.0, 0.07, 1310.0, 12, RampReset::kCentered,
+                                     2e-5, 0.2, 1000.0};
+
+// The adaptive search (noiseless): each edge within 3 of its reported sds (its bracket's width / sqrt 12, widened
+// by the probe's resolution) of the closed form, and resolved.
+void expect_adaptive_point(const MatrixGyro& g) {
+  const GyroConfig c = make_gyro(g);
+  const Band truth = closed_form(c);
+  const AdaptiveSearchResult r = run_adaptive_search(c, DeadbandOptions{});
+  EXPECT_TRUE(r.resolved) << g.name;
+  EXPECT_LE(std::abs(r.lower_rad_per_s - (truth.center - truth.half)), 3.0 * r.lower_sd_rad_per_s)
+      << g.name << ": lower edge off by " << (r.lower_rad_per_s - truth.center + truth.half) / truth.half << " of h";
+  EXPECT_LE(std::abs(r.upper_rad_per_s - (truth.center + truth.half)), 3.0 * r.upper_sd_rad_per_s)
+      << g.name << ": upper edge off by " << (r.upper_rad_per_s - truth.center - truth.half) / truth.half << " of h";
+  // The sd is a bracket's, a few % of h: it must not grow to cover a miss.
+  EXPECT_LE(r.half_width_sd_rad_per_s, 0.03 * truth.half) << g.name;
+}
+
+// The adaptive search under noise, over six seeds: the criteria of expect_noisy_point for each edge and the half
+// width (its sd: the bracket's and the locked ramp's spread, N / sqrt(2 T) per edge).
+void expect_noisy_adaptive_point(const MatrixGyro& g) {
+  GyroConfig c = make_gyro(g);
+  const Band truth = closed_form(c);
+  std::vector<double> halves;
+  double sd_sum = 0.0;
+  for (std::int64_t seed = 1; seed <= 6; ++seed) {
+    c.noise.seed = seed;
+    const AdaptiveSearchResult r = run_adaptive_search(c, DeadbandOptions{});
+    EXPECT_TRUE(r.resolved) << g.name << " seed " << seed;
+    EXPECT_LE(std::abs(r.lower_rad_per_s - (truth.center - truth.half)), 3.0 * r.lower_sd_rad_per_s)
+        << g.name << " seed " << seed << ": lower edge off by "
+        << (r.lower_rad_per_s - truth.center + truth.half) / truth.half << " of h";
+    EXPECT_LE(std::abs(r.upper_rad_per_s - (truth.center + truth.half)), 3.0 * r.upper_sd_rad_per_s)
+        << g.name << " seed " << seed << ": upper edge off by "
+        << (r.upper_rad_per_s - truth.center - truth.half) / truth.half << " of h";
+    const double half = 0.5 * (r.upper_rad_per_s - r.lower_rad_per_s);
+    EXPECT_LE(std::abs(half - truth.half), 3.0 * r.half_width_sd_rad_per_s) << g.name << " seed " << seed;
+    halves.push_back(half);
+    sd_sum += r.half_width_sd_rad_per_s;
+  }
+  double mean = 0.0;
+  for (double x : halves) mean += x / 6.0;
+  double var = 0.0;
+  for (double x : halves) var += (x - mean) * (x - mean) / 5.0;
+  const double ratio = sd_sum / 6.0 / std::sqrt(var);
+  EXPECT_GE(ratio, 0.4) << g.name;
+  EXPECT_LE(ratio, 2.5) << g.name;
+}
+
+// A request the method cannot serve: one InputError naming why (exit 2 from the CLI), nothing run.
+void expect_refusal(const MatrixGyro& g, DeadbandOptions o, bool adaptive, const std::string& why) {
+  try {
+    if (adaptive) {
+      (void)run_adaptive_search(make_gyro(g), o);
+    } else {
+      (void)run_deadband(make_gyro(g), o);
+    }
+    ADD_FAILURE() << g.name << ": ran; expected a refusal saying " << why;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << g.name << ": " << e.what();
+  }
+}
+
+// Two more ramps: 13-bit wrap (tau/k 69 ms, band [-96, 0] deg/h) and 17-bit centered (tau/k 4.9 s, +-0.48 deg/h);
+// and the paper's gyro (examples/chen2020.toml's values: its other keys are the defaults).
+constexpr MatrixGyro kWrap13{"13-bit wrap 700 m", 700.0, 0.06, 1310.0, 13, RampReset::kWrap, 5e-5, 0.0, 1000.0};
+constexpr MatrixGyro kCentered17{"17-bit centered 3000 m", 3000.0, 0.1, 1550.0, 17, RampReset::kCentered, 3e-6, 0.0,
+                                 100.0};
+
+constexpr MatrixGyro kPaper{"the paper's (examples/chen2020.toml)", 2200.0, 0.12, 1550.0, 15, RampReset::kBipolar,
+                             1.6e-7, 0.0, 100.0};
+
 // The same gyro without noise.
 MatrixGyro noiseless(MatrixGyro g) {
   g.sigma_r_rad = 0.0;
@@ -135,15 +239,70 @@ TEST(DeadbandMatrix, NoisyCompact12CenteredInjected) { expect_noisy_point(kCompa
 TEST(DeadbandMatrix, NoisyCentered15Injected) { expect_noisy_point(kCentered15, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoisyWrap16Injected) { expect_noisy_point(kWrap16, DeadbandMethod::kInjected); }
 
+TEST(DeadbandMatrix, NoisyCompact12CenteredRoughInjected) {
+  expect_noisy_point(kCompact12Rough, DeadbandMethod::kInjected);
+}
+
+TEST(DeadbandMatrix, NoiselessFast12Injected) { expect_noiseless_point(kFast12, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, NoiselessFast12TurntableRefused) {
+  DeadbandOptions o;
+  o.method = DeadbandMethod::kTurntable;
+  expect_refusal(kFast12, o, false, "horizontal earth rate");
+}
+TEST(DeadbandMatrix, NoiselessFast12Adaptive) { expect_adaptive_point(kFast12); }
+TEST(DeadbandMatrix, NoiselessSlow18Injected) { expect_noiseless_point(kSlow18, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, NoiselessSlow18Turntable) { expect_noiseless_point(kSlow18, DeadbandMethod::kTurntable); }
+TEST(DeadbandMatrix, NoiselessSine16Injected) { expect_noiseless_point(kSine16, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, NoiselessSine16Turntable) { expect_noiseless_point(kSine16, DeadbandMethod::kTurntable); }
+TEST(DeadbandMatrix, NoiselessSine16AdaptiveRefused) {
+  expect_refusal(kSine16, DeadbandOptions{}, true, "use the linear sweep");
+}
+TEST(DeadbandMatrix, NoiselessTable14Injected) { expect_noiseless_point(kTable14, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, NoiselessTable14Turntable) { expect_noiseless_point(kTable14, DeadbandMethod::kTurntable); }
+TEST(DeadbandMatrix, NoiselessTable14AdaptiveRefused) {
+  expect_refusal(kTable14, DeadbandOptions{}, true, "use the linear sweep");
+}
+TEST(DeadbandMatrix, NoiselessWrap20Adaptive) { expect_adaptive_point(noiseless(kWrap20)); }
+TEST(DeadbandMatrix, NoiselessCentered15Adaptive) { expect_adaptive_point(noiseless(kCentered15)); }
+TEST(DeadbandMatrix, NoiselessCompact12Adaptive) { expect_adaptive_point(noiseless(kCompact12Centered)); }
+TEST(DeadbandMatrix, NoiselessBipolar14Adaptive) { expect_adaptive_point(noiseless(kBipolar14)); }
+TEST(DeadbandMatrix, NoiselessBipolar14TurntableRefused) {
+  DeadbandOptions o;
+  o.method = DeadbandMethod::kTurntable;
+  expect_refusal(noiseless(kBipolar14), o, false, "horizontal earth rate");
+}
+
+TEST(DeadbandMatrix, NoisyWrap16Adaptive) { expect_noisy_adaptive_point(kWrap16); }
+TEST(DeadbandMatrix, NoisyCentered15Adaptive) { expect_noisy_adaptive_point(kCentered15); }
+TEST(DeadbandMatrix, NoisyCompact12RoughAdaptiveRefused) {
+  // sigma_R 0.2: the step response needs more gyro time than 10 linear sweeps; the search says so before it runs.
+  expect_refusal(kCompact12Rough, DeadbandOptions{}, true, "(--strategy linear) reads this gyro");
+}
+TEST(DeadbandMatrix, NoiselessPaperInjected) { expect_noiseless_point(kPaper, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, NoiselessPaperTurntable) { expect_noiseless_point(kPaper, DeadbandMethod::kTurntable); }
+TEST(DeadbandMatrix, NoiselessPaperAdaptive) { expect_adaptive_point(kPaper); }
+TEST(DeadbandMatrix, NoiselessWrap13Adaptive) { expect_adaptive_point(kWrap13); }
+TEST(DeadbandMatrix, NoiselessWrap13TurntableRefused) {
+  DeadbandOptions o;
+  o.method = DeadbandMethod::kTurntable;
+  expect_refusal(kWrap13, o, false, "horizontal earth rate");
+}
+TEST(DeadbandMatrix, NoiselessCentered17Injected) { expect_noiseless_point(kCentered17, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, NoiselessCentered17Turntable) { expect_noiseless_point(kCentered17, DeadbandMethod::kTurntable); }
+TEST(DeadbandMatrix, NoiselessCentered17Adaptive) { expect_adaptive_point(kCentered17); }
+
 // Known misses (measured 2026-12-18, docs/self-test.md "Validation matrix"; issue 13 open):
 //  - the centered 15-bit gyro on the turntable, noiseless: the fit puts the entry edge 3.6 % of h low with an sd of
 //    0.2 % (its residuals stay near the block noise, so the residual test passes it);
 //  - the 20-bit wrap gyro at sigma_R = 0.05: the noise-aware fit reads h 3 % low on average, |error| up to 3.4 sd;
-//  - the 14-bit bipolar gyro at sigma_R = 0.03: one seed of six 3 % low at 5 sd (the others within 0.5 %).
+//  - the 14-bit bipolar gyro at sigma_R = 0.03: one seed of six 3 % low at 5 sd (the others within 0.5 %);
+//  - the 13-bit wrap gyro, noiseless, injected: the fit reads k 0.62 % low (h -0.62 % at 5.5 sd; residual rms 0.37
+//    deg/h against a band of 48 deg/h), the zero-output reading's lag-corrected lower edge 1.5 % inside.
 TEST(DeadbandMatrix, DISABLED_NoiselessCentered15Turntable) {
   expect_noiseless_point(noiseless(kCentered15), DeadbandMethod::kTurntable);
 }
 TEST(DeadbandMatrix, DISABLED_NoisyWrap20Injected) { expect_noisy_point(kWrap20, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, DISABLED_NoiselessWrap13Injected) { expect_noiseless_point(kWrap13, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, DISABLED_NoisyBipolar14Injected) { expect_noisy_point(kBipolar14, DeadbandMethod::kInjected); }
 
 }  // namespace

@@ -18,7 +18,6 @@
 #include "foglab/loop/phase_engine.hpp"
 #include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/loop/sample_engine.hpp"
-#include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/stimulus/held_rate.hpp"
 
 namespace foglab {
@@ -339,6 +338,9 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
   const double t_lock = time_constant.first;
   const double step = time_constant.second;
   s.result.time_constant_s = t_lock;
+  // Under noise an edge moves by the locked ramp's spread: k sigma_R / K_s = sqrt(D tau k) / K_s = N / sqrt(2 T)
+  // (D = K_s^2 N^2 / (2 tau^2) for an ARW N), with N = sigma_y sqrt(t_o) from the output's noise per sample.
+  const double scatter = sigma_y * std::sqrt(s.output_period_s() / (2.0 * t_lock));
   s.dwell(center + step, 16.0 * s.output_period_s(), false, "read");
 
   // 2. Each edge, outwards from the centre (u = +1 upper, -1 lower); rates below are in u * (input - centre).
@@ -390,7 +392,16 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
         estimate = center + 1.03 * (inner - center);
       }
     }
-    return std::array<double, 3>{0.5 * (inner + outer), inner, outer};
+    // A dwell at m resets within its probe time unless m lies less than about 1 % of |m - centre| past the edge
+    // (probe_time: T (ln(|m - in| / (1 % |m - centre|)) + 0.5)): a level that held may lie that far outside, so
+    // the edge lies in [inner - delta, outer] (along u), read at its middle, sd its width / sqrt 12.
+    // Under noise the ramp, locked a few of its spreads from the reset boundary, crosses it within the dwell
+    // (the largest excursion over a few T is about 2 spreads): a level that reset may lie up to 2 scatter inside,
+    // so the edge lies up to that beyond `outer`.
+    const double delta = 0.01 * u * (inner - center);
+    const double past = 2.0 * scatter;
+    const double width = std::abs(outer - inner) + delta + past;
+    return std::array<double, 4>{0.5 * (inner - u * delta + outer + u * past), inner, outer, width / std::sqrt(12.0)};
   };
   const auto upper = search_edge(+1, hi_end);
   const auto lower = search_edge(-1, lo_end);
@@ -402,6 +413,10 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
   r.lower_rad_per_s = lower[0];
   r.lower_bracket_rad_per_s[0] = lower[2];
   r.lower_bracket_rad_per_s[1] = lower[1];
+  r.lower_sd_rad_per_s = std::hypot(lower[3], scatter);
+  r.upper_sd_rad_per_s = std::hypot(upper[3], scatter);
+  r.half_width_sd_rad_per_s = r.center_sd_rad_per_s = 0.5 * std::hypot(r.lower_sd_rad_per_s, r.upper_sd_rad_per_s);
+  r.resolved = r.half_width_sd_rad_per_s <= kResolvedSdFraction * 0.5 * (r.upper_rad_per_s - r.lower_rad_per_s);
 
   r.gyro_time_s = s.time_s();
   return r;
@@ -412,6 +427,14 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
 AdaptiveSearchResult run_adaptive_search(const GyroConfig& c, const DeadbandOptions& options) {
   const DeadbandOptions o = with_defaults(c, options);
   check_deadband_options(c, o);
+  // The edge estimate from a reset's time and the dwell lengths are the linear model's exponential approach
+  // (T = tau / k at every level); a sine or tabulated e(R) approaches its edges as a saddle-node, ever slower, so a
+  // dwell of a few T reads a level past the edge as inside. Circuit crosstalk takes its linear equivalent.
+  if (c.crosstalk.model == CrosstalkModel::kSine || c.crosstalk.model == CrosstalkModel::kTable) {
+    throw InputError(fmt::format("--strategy adaptive: it times the linear model's exponential approach to the edges "
+                                 "(e = k R); crosstalk.model = {} approaches them ever slower: use the linear sweep "
+                                 "(--strategy linear)", enum_to_name(c.crosstalk.model)));
+  }
   AdaptiveSearchResult r =
       o.engine == EngineKind::kSample ? search_edges<SampleEngine>(c, o) : search_edges<PhaseEngine>(c, o);
   r.engine = o.engine;

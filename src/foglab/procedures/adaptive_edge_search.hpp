@@ -46,6 +46,15 @@ struct AdaptiveSearchResult {
   double upper_rad_per_s = 0.0;
   std::array<double, 2> lower_bracket_rad_per_s{0.0, 0.0};
   std::array<double, 2> upper_bracket_rad_per_s{0.0, 0.0};
+  // Each edge lies in its bracket [inner, outer] (a level that held, a level that reset), widened inwards by the
+  // probe's resolution (a level 1 % past the edge may hold its dwell), read at the middle: the sd of a value
+  // uniform over it, width / sqrt 12; half width and centre hypot(lower, upper) / 2. The band is resolved when the
+  // half width's sd is at most a third of it, as for the sweep.
+  double lower_sd_rad_per_s = 0.0;
+  double upper_sd_rad_per_s = 0.0;
+  double half_width_sd_rad_per_s = 0.0;
+  double center_sd_rad_per_s = 0.0;
+  bool resolved = false;
   double time_constant_s = 0.0;  // T = tau / k, measured
   double k_estimate = 0.0;       // tau / T
   double gyro_time_s = 0.0;
@@ -58,14 +67,21 @@ struct AdaptiveSearchResult {
   template <class V>
   void visit(V& v) const {
     using deadband_result_detail::rate;
+    using deadband_result_detail::with_sd;
     const std::string_view method = "injected";
     const std::string_view strategy = "adaptive";
     v("method", method, {.doc = "method", .summary = true});
     v("strategy", strategy, {.doc = "strategy", .summary = true});
-    v("lower_deg_per_h", lower_rad_per_s, rate("dead band lower edge", true));
-    v("upper_deg_per_h", upper_rad_per_s, rate("dead band upper edge", true));
-    v("half_width_deg_per_h", 0.5 * (upper_rad_per_s - lower_rad_per_s), rate("half width (brackets +-2 %)", true));
-    v("center_deg_per_h", 0.5 * (upper_rad_per_s + lower_rad_per_s), rate("center", true));
+    v("resolved", resolved, {.doc = "band resolved", .summary = true});
+    v("lower_deg_per_h", lower_rad_per_s, with_sd(rate("dead band lower edge", true), lower_sd_rad_per_s));
+    v("upper_deg_per_h", upper_rad_per_s, with_sd(rate("dead band upper edge", true), upper_sd_rad_per_s));
+    v("half_width_deg_per_h", 0.5 * (upper_rad_per_s - lower_rad_per_s),
+      with_sd(rate("half width (brackets +-2 %)", true), half_width_sd_rad_per_s));
+    v("center_deg_per_h", 0.5 * (upper_rad_per_s + lower_rad_per_s), with_sd(rate("center", true), center_sd_rad_per_s));
+    v("lower_sd_deg_per_h", lower_sd_rad_per_s, rate("sd of the lower edge"));
+    v("upper_sd_deg_per_h", upper_sd_rad_per_s, rate("sd of the upper edge"));
+    v("half_width_sd_deg_per_h", half_width_sd_rad_per_s, rate("sd of the half width"));
+    v("center_sd_deg_per_h", center_sd_rad_per_s, rate("sd of the center"));
     v("half_width_source", strategy, {});
     v("engine", engine, {.doc = "engine", .summary = true});
     v("k_estimate", k_estimate, {.doc = "k estimate", .summary = true, .digits = 5});

@@ -159,8 +159,9 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
   if (r.source == BandSource::kFit) {
     // One crossing of each edge: its scatter moves the half width and the centre by scatter / sqrt 2 each.
     r.half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, block, scatter / std::sqrt(2.0));
-    r.center_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, block, scatter / std::sqrt(2.0));
-    r.lower_sd_rad_per_s = r.upper_sd_rad_per_s = std::hypot(r.half_width_sd_rad_per_s, r.center_sd_rad_per_s);
+    r.center_sd_rad_per_s = std::hypot(r.fit_center_sd_rad_per_s, block, scatter / std::sqrt(2.0));
+    r.lower_sd_rad_per_s = std::hypot(r.fit_lower_sd_rad_per_s, block, scatter);
+    r.upper_sd_rad_per_s = std::hypot(r.fit_upper_sd_rad_per_s, block, scatter);
   } else if (r.source == BandSource::kZeroOutput) {
     const double lag = k_eff > 0.0 ? s_abs * d.tau_s / k_eff : 0.0;
     const double entry = std::cbrt(lag * lag * half);
@@ -194,10 +195,22 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
     r.fit_ok = r.fit_lower_rad_per_s >= *mn && r.fit_upper_rad_per_s <= *mx;
   }
   if (r.fit_ok) {
+    // Each edge is e0(s) - b: var = a^2 var(s) + var(b) - 2 a cov(s, b), a its slope in s (a difference over one sd).
     double lo_p = 0.0;
     double hi_p = 0.0;
     model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
-    r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
+    const double sd_s = r.fit.scale_sd;
+    const auto propagated = [&](double shift) {  // shift: the quantity's change over one sd of s
+      const double a = sd_s > 0.0 ? shift / sd_s : 0.0;
+      return std::sqrt(std::max(0.0, shift * shift + r.fit.bias_sd_rad_per_s * r.fit.bias_sd_rad_per_s -
+                                         2.0 * a * r.fit.scale_bias_cov_rad_per_s));
+    };
+    const double d_lo = lo_p - r.fit_lower_rad_per_s;
+    const double d_hi = hi_p - r.fit_upper_rad_per_s;
+    r.fit_half_width_sd_rad_per_s = 0.5 * std::abs(d_hi - d_lo);
+    r.fit_lower_sd_rad_per_s = propagated(d_lo);
+    r.fit_upper_sd_rad_per_s = propagated(d_hi);
+    r.fit_center_sd_rad_per_s = propagated(0.5 * (d_lo + d_hi));
     if (r.fit_model == FitModel::kNoiseAware) {
       // The exit from lock (and, as a stand-in of the same physics, the entry) comes at a random time with the
       // standard deviation sigma_t of the density model's first-reset time; either moves the edge the fit reads by
@@ -210,9 +223,13 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
       r.exit_time_sd_s = sigma_t;
       r.fit_half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, timing);
       r.fit.bias_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, timing);
+      r.fit_center_sd_rad_per_s = std::hypot(r.fit_center_sd_rad_per_s, timing);
+      r.fit_lower_sd_rad_per_s = std::hypot(r.fit_lower_sd_rad_per_s, std::sqrt(2.0) * timing);
+      r.fit_upper_sd_rad_per_s = std::hypot(r.fit_upper_sd_rad_per_s, std::sqrt(2.0) * timing);
     }
     // An uncertainty that is not a number is no estimate: the model-free reading stands instead.
-    if (!std::isfinite(r.fit_half_width_sd_rad_per_s) || !std::isfinite(r.fit.bias_sd_rad_per_s)) {
+    if (!std::isfinite(r.fit_half_width_sd_rad_per_s) || !std::isfinite(r.fit.bias_sd_rad_per_s) ||
+        !std::isfinite(r.fit_center_sd_rad_per_s)) {
       r.fit_failure = "its uncertainty is not finite (a degenerate covariance)";
     }
   }
@@ -236,7 +253,8 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
   // What is written stays finite whatever the fit did (the JSON refuses NaN): a failed fit's numbers are its own.
   for (double* x : {&r.fit.scale_sd, &r.fit.bias_sd_rad_per_s, &r.fit_half_width_sd_rad_per_s, &r.fit.params.scale,
                     &r.fit.params.bias_rad_per_s, &r.fit_lower_rad_per_s, &r.fit_upper_rad_per_s,
-                    &r.fit.residual_rms_rad_per_s, &r.exit_time_sd_s, &r.fit.window.initial_ramp_rad}) {
+                    &r.fit.residual_rms_rad_per_s, &r.exit_time_sd_s, &r.fit.window.initial_ramp_rad,
+                    &r.fit_lower_sd_rad_per_s, &r.fit_upper_sd_rad_per_s, &r.fit_center_sd_rad_per_s}) {
     if (!std::isfinite(*x)) {
       *x = 0.0;
       if (r.fit_failure.empty()) r.fit_failure = "a fitted value is not finite";

@@ -62,6 +62,11 @@ struct DeadbandResult {
   double fit_lower_rad_per_s = 0.0;
   double fit_upper_rad_per_s = 0.0;
   double fit_half_width_sd_rad_per_s = 0.0;
+  // The fit's edges and centre propagated from (s, b) with their covariance (judge_fit): an edge is e0(s) - b, and
+  // on a band that is not symmetric about zero (a wrap ramp, a table) the centre moves with the scale too.
+  double fit_lower_sd_rad_per_s = 0.0;
+  double fit_upper_sd_rad_per_s = 0.0;
+  double fit_center_sd_rad_per_s = 0.0;
   std::optional<double> theory_lower_rad_per_s;
   std::optional<double> theory_upper_rad_per_s;
   double eq10_half_width_rad_per_s = 0.0;  // turntable only

@@ -160,9 +160,10 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   }
   fit.scale_sd = std::sqrt(std::max(cov(0, 0), 0.0));
   fit.bias_sd_rad_per_s = std::sqrt(std::max(cov(1, 1), 0.0));
+  fit.scale_bias_cov_rad_per_s = cov(0, 1);
   fit.degenerate = !invertible || !std::isfinite(fit.scale_sd) || !std::isfinite(fit.bias_sd_rad_per_s) ||
                    !x.allFinite() || !std::isfinite(fit.residual_rms_rad_per_s);
-  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = 0.0;
+  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = fit.scale_bias_cov_rad_per_s = 0.0;
   return fit;
 }
 

@@ -31,6 +31,7 @@ struct SweptFit {
   SweptModelParams params;
   double scale_sd = 0.0;
   double bias_sd_rad_per_s = 0.0;
+  double scale_bias_cov_rad_per_s = 0.0;  // their covariance: an edge e0(s) - b moves with both
   double residual_rms_rad_per_s = 0.0;  // of the block means in the window
   FitWindow window;  // with the fitted initial ramp
   int iterations = 0;
