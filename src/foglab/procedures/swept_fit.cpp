@@ -181,14 +181,17 @@ SweptFit fit_n(const SweptLoopModel& model, const SweepRecord& rec, SweptModelPa
   }
   fit.scale_sd = std::sqrt(std::max(cov(0, 0), 0.0));
   fit.bias_sd_rad_per_s = std::sqrt(std::max(cov(1, 1), 0.0));
+  fit.scale_bias_cov_rad_per_s = cov(0, 1);
   if constexpr (N == 4) {
-    // The span s / g: var ln(s / g) = var s / s^2 + var g / g^2 - 2 cov(s, g) / (s g).
+    // The span s / g: var ln(s / g) = var s / s^2 + var g / g^2 - 2 cov(s, g) / (s g); its covariance with b, times g:
+    // cov(s, b) - (s / g) cov(g, b).
     const double rel = cov(0, 0) / (x[0] * x[0]) + cov(2, 2) / (x[2] * x[2]) - 2.0 * cov(0, 2) / (x[0] * x[2]);
     fit.span_rel_sd = std::sqrt(std::max(rel, 0.0));
+    fit.scale_bias_cov_rad_per_s = cov(0, 1) - x[0] / x[2] * cov(2, 1);
   }
   fit.degenerate = !invertible || !std::isfinite(fit.scale_sd) || !std::isfinite(fit.bias_sd_rad_per_s) ||
                    !std::isfinite(fit.span_rel_sd) || !x.allFinite() || !std::isfinite(fit.residual_rms_rad_per_s);
-  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = fit.span_rel_sd = 0.0;
+  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = fit.span_rel_sd = fit.scale_bias_cov_rad_per_s = 0.0;
   return fit;
 }
 

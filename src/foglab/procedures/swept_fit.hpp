@@ -32,6 +32,9 @@ struct SweptFit {
   double scale_sd = 0.0;
   double bias_sd_rad_per_s = 0.0;
   double span_rel_sd = 0.0;  // with the K_s factor fitted: the relative sd of the span s / g (the band's width)
+  // Their covariance: an edge e0(s) - b moves with both. With the K_s factor fitted, that of the span s / g times g
+  // (the scale at the fitted g that moves the edges as the span does) with b.
+  double scale_bias_cov_rad_per_s = 0.0;
   double residual_rms_rad_per_s = 0.0;  // of the block means in the window
   FitWindow window;  // with the fitted initial ramp
   int iterations = 0;
