@@ -17,6 +17,7 @@ struct SweepLog {
   std::vector<double> applied_rad_per_s;
   std::vector<double> output_rad_per_s;
   std::vector<std::int64_t> resets;  // per sample, or empty
+  std::string assumed;               // what the reader assumed of unnamed columns ("" when nothing), for a warning
   std::size_t size() const { return output_rad_per_s.size(); }
 };
 

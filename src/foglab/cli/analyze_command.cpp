@@ -41,6 +41,7 @@ int run_analyze(const AnalyzeCliOptions& o) {
     print_json(j);
     return 0;
   }
+  for (const std::string& w : result.warnings) std::cerr << "foglab analyze: warning: " << w << '\n';
   std::cout << fmt::format("foglab analyze: {}, {} samples, {} blocks of {}, ramp reset {}\n", o.log.path,
                            result.samples, result.blocks.size(), result.block_size, enum_to_name(result.ramp_reset))
             << summary_text(result);

@@ -15,7 +15,7 @@ void add_log_options(CLI::App& app, LogOptions& o, bool with_applied, std::size_
                  with_applied ? "gyro output column, name or 0-based index (default rate_deg_per_h)"
                               : "rate column(s), name or 0-based index, comma-separated (default rate_deg_per_h)")
       ->type_name("C");
-  app.add_option("--time-col", o.time_col, "time column in s (default time_s when present; 'none' to ignore)")
+  app.add_option("--time-col", o.time_col, "time column, s unless its name gives a unit ('t [ms]'; default time_s or t when present; 'none' to ignore)")
       ->type_name("C");
   if (with_applied) {
     app.add_option("--applied-col", o.applied_col, "applied-rate column (default applied_deg_per_h)")->type_name("C");

@@ -212,6 +212,7 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
   if (gyro) derived = derive(*gyro);
   const DerivedQuantities* d = derived ? &*derived : nullptr;
 
+  if (!log.assumed.empty()) r.warnings.push_back(log.assumed);
   BandPass pass = band_pass(log, r.ramp_reset);
   // A scale-factor error beyond 3 of its sds scales the plateau and the sawtooth the band is fitted to: the band is
   // read again from the output divided by 1 + eps, and eps is the product of the two passes' (1 + eps).

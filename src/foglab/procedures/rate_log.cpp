@@ -278,6 +278,7 @@ SweepLog read_sweep_log(const LogOptions& o) {
   }
   SweepLog s;
   s.source = o.path;
+  s.assumed = log.assumed;
   std::optional<TimestampCheck> check;
   if (log.time_column) check.emplace(o.path, log.reader->columns()[*log.time_column], log.nominal_interval_s);
   const std::size_t width = log.reader->selected().size();
