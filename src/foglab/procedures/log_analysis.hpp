@@ -7,12 +7,13 @@
 //      the same record; its plateau gives T = plateau / (dOmega/dt) (locked, the output is T dOmega/dt);
 //   3. the procedures' noise-aware windowed fit (procedures/deadband_procedure.hpp analyze_sweep) on a stand-in gyro
 //      built from the log alone (procedures/log_gyro.hpp): linear crosstalk whose tau/k is the plateau's T and whose
-//      span 2 pi k / K_s is the band the reading shows. In rate units the swept loop depends on h and T only
-//      (analysis: du/dt = -(Omega_in + u) / T, u in the ramp's range of h), so the stand-in's own tau and K_s drop
-//      out of every result. The fit is run twice, the second time on the stand-in of the first fit's h: the band,
-//      bias and the fit's sds are the second's. T's sd is the plateau's and the fit's in quadrature, and the band's
-//      sds take the exit lag's share of it, |S| sd(T) / 2 on the half width and the centre;
-//   4. the scale-factor error eps from the linear part outside the band (procedures/scale_factor_fit.hpp).
+//      band is the reading's less its exit lag. In rate units the swept loop depends on h and T only
+//      (du/dt = -(Omega_in + u) / T, u reset by the span h), so the stand-in's own tau and K_s drop out of every
+//      result; the fit frees K_s beside k and the bias (SweptModelParams::ks_factor), so h and T = tau / k are
+//      fitted apart, with the fit's sds (T's from the scale's, the band's from the span s / g's);
+//   4. the scale-factor error eps from the linear part outside the band (procedures/scale_factor_fit.hpp), its sd
+//      with the band's share; an eps beyond 3 sds on a noiseless record is divided out of the output and steps 1-4
+//      run again (eps then the product of the two passes' 1 + eps).
 // A gyro config adds k = tau / T (with its sd), the size of an LSB (--units lsb) and a latitude (a turntable log);
 // its ramp architecture is the default of --ramp-reset. Without a zero-output reading: the straight line
 // output = (1 + eps)(applied + bias).
@@ -91,7 +92,7 @@ struct LogFitResult {
   double residual_rms_rad_per_s = 0.0;
   double window_start_s = 0.0;
   double window_end_s = 0.0;
-  double arw_estimate_deg_per_sqrt_h = 0.0;  // the white noise the record shows (no gyro needed: see the .cpp)
+  double arw_estimate_deg_per_sqrt_h = 0.0;  // the white noise the record shows (the same for every stand-in)
   double plateau_time_constant_s = 0.0;      // T = plateau / sweep rate, the stand-in's tau / k
   double ks_factor = 1.0;                    // the fitted K_s over the stand-in's
 

@@ -44,9 +44,65 @@ bool scaled_inverse(const Eigen::Matrix<double, N, N>& a, Eigen::Matrix<double, 
   return ok;
 }
 
-}  // namespace
-
-namespace {
+// The fit's covariance at its end x (Jacobian j, residuals res): the scale's and bias's sds, their covariance, the
+// span's relative sd (N = 4) and whether the covariance is degenerate.
+template <int N>
+void fill_covariance(const SweptLoopModel& model, const SweepRecord& rec, const FitWindow& w,
+                     const Eigen::Matrix<double, N, 1>& x, const Eigen::VectorXd& res, const Eigen::MatrixXd& j,
+                     double c_huber, SweptFit& fit) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  constexpr int kRamp = N - 1;
+  const Eigen::Index n = res.size();
+  // The M-estimator's sandwich covariance A^-1 B A^-1: A = sum psi'(r_i) J_i J_i^T (psi' = 1 within Huber's threshold,
+  // 0 beyond), B the long-run covariance of the scores g_i = psi(r_i) J_i with Bartlett weights 1 - l / (L + 1) up
+  // to lag L (Newey-West). The residuals are not independent: the ramp's noise is correlated over the lock time
+  // constant tau / (s max|e0'|), and with noise the exit from lock comes at a random time, which moves a whole run
+  // of blocks. L spans twice that time constant (at least 5 blocks, at most half the window).
+  Mat a = Mat::Zero();
+  Eigen::MatrixXd g(n, N);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double r = res[i];
+    const bool inside = std::abs(r) <= c_huber;
+    if (inside) a += j.row(i).transpose() * j.row(i);
+    g.row(i) = (inside ? r : std::copysign(c_huber, r)) * j.row(i);
+  }
+  const double t_lock = model.lock_time_constant_s(x[0]);
+  const auto lag_max = static_cast<Eigen::Index>(
+      std::clamp(std::ceil(2.0 * t_lock / rec.block_s), 5.0, std::max(5.0, 0.5 * static_cast<double>(n))));
+  Mat b = g.transpose() * g;
+  for (Eigen::Index l = 1; l <= lag_max && l < n; ++l) {
+    const Mat c = g.topRows(n - l).transpose() * g.bottomRows(n - l);
+    b += (1.0 - static_cast<double>(l) / static_cast<double>(lag_max + 1)) * (c + c.transpose());
+  }
+  // An initial ramp held at the edge of its range is not a free parameter: leave it out of the covariance.
+  const bool pinned = w.initial_ramp_span_rad <= 0.0 ||
+                      std::abs(std::abs(x[kRamp] - w.initial_ramp_rad) - w.initial_ramp_span_rad) <
+                          1e-9 * (1.0 + w.initial_ramp_span_rad);
+  Mat cov = Mat::Zero();
+  bool invertible = false;
+  if (pinned) {
+    Eigen::Matrix<double, N - 1, N - 1> a_inv;
+    invertible = scaled_inverse<N - 1>(a.template topLeftCorner<N - 1, N - 1>(), a_inv);
+    if (invertible) cov.template topLeftCorner<N - 1, N - 1>() = a_inv * b.template topLeftCorner<N - 1, N - 1>() * a_inv;
+  } else {
+    Mat a_inv;
+    invertible = scaled_inverse<N>(a, a_inv);
+    if (invertible) cov = a_inv * b * a_inv;
+  }
+  fit.scale_sd = std::sqrt(std::max(cov(0, 0), 0.0));
+  fit.bias_sd_rad_per_s = std::sqrt(std::max(cov(1, 1), 0.0));
+  fit.scale_bias_cov_rad_per_s = cov(0, 1);
+  if constexpr (N == 4) {
+    // The span s / g: var ln(s / g) = var s / s^2 + var g / g^2 - 2 cov(s, g) / (s g); its covariance with b, times g:
+    // cov(s, b) - (s / g) cov(g, b).
+    const double rel = cov(0, 0) / (x[0] * x[0]) + cov(2, 2) / (x[2] * x[2]) - 2.0 * cov(0, 2) / (x[0] * x[2]);
+    fit.span_rel_sd = std::sqrt(std::max(rel, 0.0));
+    fit.scale_bias_cov_rad_per_s = cov(0, 1) - x[0] / x[2] * cov(2, 1);
+  }
+  fit.degenerate = !invertible || !std::isfinite(fit.scale_sd) || !std::isfinite(fit.bias_sd_rad_per_s) ||
+                   !std::isfinite(fit.span_rel_sd) || !x.allFinite() || !std::isfinite(fit.residual_rms_rad_per_s);
+  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = fit.span_rel_sd = fit.scale_bias_cov_rad_per_s = 0.0;
+}
 
 // The fit with N parameters: scale, bias, (with N = 4) the K_s factor g, and last the initial ramp.
 template <int N>
@@ -142,56 +198,7 @@ SweptFit fit_n(const SweptLoopModel& model, const SweepRecord& rec, SweptModelPa
   const Eigen::VectorXd res = data - model_out;
   fit.residual_rms_rad_per_s = std::sqrt(res.squaredNorm() / static_cast<double>(n));
   fit.window.initial_ramp_rad = x[kRamp];
-  // The M-estimator's sandwich covariance A^-1 B A^-1: A = sum psi'(r_i) J_i J_i^T (psi' = 1 within Huber's threshold,
-  // 0 beyond), B the long-run covariance of the scores g_i = psi(r_i) J_i with Bartlett weights 1 - l / (L + 1) up
-  // to lag L (Newey-West). The residuals are not independent: the ramp's noise is correlated over the lock time
-  // constant tau / (s max|e0'|), and with noise the exit from lock comes at a random time, which moves a whole run
-  // of blocks. L spans twice that time constant (at least 5 blocks, at most half the window).
-  const Eigen::MatrixXd j = jacobian(x, model_out);
-  Mat a = Mat::Zero();
-  Eigen::MatrixXd g(n, N);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double r = res[i];
-    const bool inside = std::abs(r) <= c_huber;
-    if (inside) a += j.row(i).transpose() * j.row(i);
-    g.row(i) = (inside ? r : std::copysign(c_huber, r)) * j.row(i);
-  }
-  const double t_lock = model.lock_time_constant_s(x[0]);
-  const auto lag_max = static_cast<Eigen::Index>(
-      std::clamp(std::ceil(2.0 * t_lock / rec.block_s), 5.0, std::max(5.0, 0.5 * static_cast<double>(n))));
-  Mat b = g.transpose() * g;
-  for (Eigen::Index l = 1; l <= lag_max && l < n; ++l) {
-    const Mat c = g.topRows(n - l).transpose() * g.bottomRows(n - l);
-    b += (1.0 - static_cast<double>(l) / static_cast<double>(lag_max + 1)) * (c + c.transpose());
-  }
-  // An initial ramp held at the edge of its range is not a free parameter: leave it out of the covariance.
-  const bool pinned = w.initial_ramp_span_rad <= 0.0 ||
-                      std::abs(std::abs(x[kRamp] - w.initial_ramp_rad) - w.initial_ramp_span_rad) <
-                          1e-9 * (1.0 + w.initial_ramp_span_rad);
-  Mat cov = Mat::Zero();
-  bool invertible = false;
-  if (pinned) {
-    Eigen::Matrix<double, N - 1, N - 1> a_inv;
-    invertible = scaled_inverse<N - 1>(a.template topLeftCorner<N - 1, N - 1>(), a_inv);
-    if (invertible) cov.template topLeftCorner<N - 1, N - 1>() = a_inv * b.template topLeftCorner<N - 1, N - 1>() * a_inv;
-  } else {
-    Mat a_inv;
-    invertible = scaled_inverse<N>(a, a_inv);
-    if (invertible) cov = a_inv * b * a_inv;
-  }
-  fit.scale_sd = std::sqrt(std::max(cov(0, 0), 0.0));
-  fit.bias_sd_rad_per_s = std::sqrt(std::max(cov(1, 1), 0.0));
-  fit.scale_bias_cov_rad_per_s = cov(0, 1);
-  if constexpr (N == 4) {
-    // The span s / g: var ln(s / g) = var s / s^2 + var g / g^2 - 2 cov(s, g) / (s g); its covariance with b, times g:
-    // cov(s, b) - (s / g) cov(g, b).
-    const double rel = cov(0, 0) / (x[0] * x[0]) + cov(2, 2) / (x[2] * x[2]) - 2.0 * cov(0, 2) / (x[0] * x[2]);
-    fit.span_rel_sd = std::sqrt(std::max(rel, 0.0));
-    fit.scale_bias_cov_rad_per_s = cov(0, 1) - x[0] / x[2] * cov(2, 1);
-  }
-  fit.degenerate = !invertible || !std::isfinite(fit.scale_sd) || !std::isfinite(fit.bias_sd_rad_per_s) ||
-                   !std::isfinite(fit.span_rel_sd) || !x.allFinite() || !std::isfinite(fit.residual_rms_rad_per_s);
-  if (fit.degenerate) fit.scale_sd = fit.bias_sd_rad_per_s = fit.span_rel_sd = fit.scale_bias_cov_rad_per_s = 0.0;
+  fill_covariance<N>(model, rec, w, x, res, jacobian(x, model_out), c_huber, fit);
   return fit;
 }
 

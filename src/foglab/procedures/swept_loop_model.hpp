@@ -1,6 +1,7 @@
 // The slow-time model of the loop under a time-varying input, for fitting a recorded sweep (PHYSICS.md section 5):
 //   tau dR/dt = -(K_s (Omega_in(t) + b) + s e0(R)),   R reset by 2 pi per the architecture,
 //   Omega_out = -(tau / K_s) dR/dt = (Omega_in + b) + s e0(R) / K_s
+// (K_s times the factor g of SweptModelParams, 1 but for a log's stand-in gyro)
 // with e0 the configured crosstalk shape (linear: e0 = R, so s = k; sine: e0 = sin(R + theta), s = A; table: the
 // table, s = 1 for the configured table), b a rate bias and s the crosstalk scale. It is integrated by RK4 with
 // steps far below both the lock time constant tau / (s max|e0'|) and the reset period, the input interpolated
