@@ -89,6 +89,9 @@ void expect_noiseless_point(const MatrixGyro& g, DeadbandMethod method) {
   o.method = method;
   const DeadbandResult r = run_deadband(c, o);
   EXPECT_TRUE(r.resolved) << g.name;
+  // Issue 13 item 6: a record without noise gets the deterministic fit (the noise-aware one costs 10x and reads the
+  // deterministic structure of a sine or a coarse ramp as noise).
+  EXPECT_EQ(r.fit_model, FitModel::kDeterministic) << g.name;
   EXPECT_LE(std::abs(r.half_width_rad_per_s() - truth.half), 3.0 * r.half_width_sd_rad_per_s)
       << g.name << ": half width " << r.half_width_rad_per_s() / truth.half - 1.0 << " of h, sd "
       << r.half_width_sd_rad_per_s / truth.half;
@@ -106,6 +109,8 @@ void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method) {
     o.method = method;
     const DeadbandResult r = run_deadband(c, o);
     EXPECT_TRUE(r.resolved) << g.name << " seed " << seed;
+    // Every noisy point's locked ramp spreads by sigma_R >= 0.03 rad, past the noise-aware fit's 0.02 rad.
+    EXPECT_EQ(r.fit_model, FitModel::kNoiseAware) << g.name << " seed " << seed;
     const double error = r.half_width_rad_per_s() - truth.half;
     EXPECT_LE(std::abs(error), 3.0 * r.half_width_sd_rad_per_s)
         << g.name << " seed " << seed << ": half width off by " << error / truth.half << " of h, sd "
@@ -141,6 +146,8 @@ constexpr MatrixGyro kFast12{"12-bit bipolar 500 m, tau/k 10 ms", 500.0, 0.07, 1
                              0.0, 4000.0};
 constexpr MatrixGyro kSlow18{"18-bit bipolar 5000 m, tau/k 300 s", 5000.0, 0.12, 1550.0, 18, RampReset::kBipolar, 8e-8,
                              0.0, 100.0};
+constexpr MatrixGyro kSine15Bipolar{"15-bit bipolar 2200 m, sine", 2200.0, 0.12, 1550.0, 15, RampReset::kBipolar, 2e-5,
+                                    0.0, 100.0, Shape::kSine, 0.3};
 constexpr MatrixGyro kSine16{"16-bit centered 1000 m, sine", 1000.0, 0.08, 1550.0, 16, RampReset::kCentered, 5e-5, 0.0,
                              1000.0, Shape::kSine, 0.3};
 constexpr MatrixGyro kTable14{"14-bit wrap 2200 m, table", 2200.0, 0.12, 1550.0, 14, RampReset::kWrap, 1e-5, 0.0, 100.0,
@@ -252,6 +259,9 @@ TEST(DeadbandMatrix, NoiselessFast12TurntableRefused) {
 TEST(DeadbandMatrix, NoiselessFast12Adaptive) { expect_adaptive_point(kFast12); }
 TEST(DeadbandMatrix, NoiselessSlow18Injected) { expect_noiseless_point(kSlow18, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoiselessSlow18Turntable) { expect_noiseless_point(kSlow18, DeadbandMethod::kTurntable); }
+TEST(DeadbandMatrix, NoiselessSine15BipolarInjected) {
+  expect_noiseless_point(kSine15Bipolar, DeadbandMethod::kInjected);
+}
 TEST(DeadbandMatrix, NoiselessSine16Injected) { expect_noiseless_point(kSine16, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoiselessSine16Turntable) { expect_noiseless_point(kSine16, DeadbandMethod::kTurntable); }
 TEST(DeadbandMatrix, NoiselessSine16AdaptiveRefused) {

@@ -343,7 +343,13 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   return o;
 }
 
-DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method) {
+bool simulation_is_noise_free(const GyroConfig& c) {
+  const SuppressionMethod m = c.suppression.method;
+  return c.noise.arw_deg_per_sqrt_h == 0.0 && m != SuppressionMethod::kRandomWalkModulation &&
+         m != SuppressionMethod::kRandomDither;
+}
+
+DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method, bool noise_free) {
   const DerivedQuantities d = derive(c);
   FOGLAB_CHECK(record.input_rad_per_s.size() == record.size() && record.output_rad_per_s.size() == record.size() &&
                    record.resets.size() == record.size(),
@@ -371,7 +377,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
   // lock as a narrower band: it only starts the fit of the ramp density, which models them.
-  r.diffusion_rad2_per_s = ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
+  r.diffusion_rad2_per_s = noise_free ? 0.0 : ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
   const bool noisy = start.scale > 0.0 &&
                      model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
   if (r.raw.found && start.scale > 0.0) {
@@ -517,7 +523,7 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
     rec = record_sweep(engine, duration, o);
     gyro_time_s = engine.time_s();
   }
-  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method);
+  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method, simulation_is_noise_free(c));
   r.gyro_time_s = gyro_time_s;
   r.options = o;
   r.options.progress = nullptr;

@@ -36,7 +36,14 @@ DeadbandResult run_deadband(const GyroConfig& config, const DeadbandOptions& opt
 template <class Engine>
 SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions& o);
 
-// Steps 1 and 2 on a record already taken (also for the analysis of logs).
-DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method);
+// Steps 1 and 2 on a record already taken (also for the analysis of logs). noise_free: the record was simulated
+// from `config` without any random source ([noise] ARW 0, no random suppression), so the deterministic fit is the
+// model, whatever the record's block differences (a sine's or a coarse ramp's structure) suggest; a log's analysis
+// leaves it false and decides from the record's noise.
+DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method,
+                             bool noise_free = false);
+
+// Whether a run of `config` draws no random number: no ARW, and no suppression that randomises the modulation.
+bool simulation_is_noise_free(const GyroConfig& config);
 
 }  // namespace foglab
