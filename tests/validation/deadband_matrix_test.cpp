@@ -242,6 +242,12 @@ TEST(DeadbandMatrix, NoiselessCentered15Injected) {
   expect_noiseless_point(noiseless(kCentered15), DeadbandMethod::kInjected);
 }
 
+// The fit misses the wide default span's record (its entry edge 3.6 % of h low at 14 sd, residual rms 0.24 deg/h,
+// as large as the sawtooth's block differences, which the residual test took for noise); without a random source
+// the residual test holds it to 10 % of h, fails it, and the model-free reading stands, its sd 3.7 % of h.
+TEST(DeadbandMatrix, NoiselessCentered15Turntable) {
+  expect_noiseless_point(noiseless(kCentered15), DeadbandMethod::kTurntable);
+}
 TEST(DeadbandMatrix, NoisyCompact12CenteredInjected) { expect_noisy_point(kCompact12Centered, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoisyCentered15Injected) { expect_noisy_point(kCentered15, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoisyWrap16Injected) { expect_noisy_point(kWrap16, DeadbandMethod::kInjected); }
@@ -302,15 +308,10 @@ TEST(DeadbandMatrix, NoiselessCentered17Turntable) { expect_noiseless_point(kCen
 TEST(DeadbandMatrix, NoiselessCentered17Adaptive) { expect_adaptive_point(kCentered17); }
 
 // Known misses (measured 2026-12-18, docs/self-test.md "Validation matrix"; issue 13 open):
-//  - the centered 15-bit gyro on the turntable, noiseless: the fit puts the entry edge 3.6 % of h low with an sd of
-//    0.2 % (its residuals stay near the block noise, so the residual test passes it);
 //  - the 20-bit wrap gyro at sigma_R = 0.05: the noise-aware fit reads h 3 % low on average, |error| up to 3.4 sd;
 //  - the 14-bit bipolar gyro at sigma_R = 0.03: one seed of six 3 % low at 5 sd (the others within 0.5 %);
 //  - the 13-bit wrap gyro, noiseless, injected: the fit reads k 0.62 % low (h -0.62 % at 5.5 sd; residual rms 0.37
 //    deg/h against a band of 48 deg/h), the zero-output reading's lag-corrected lower edge 1.5 % inside.
-TEST(DeadbandMatrix, DISABLED_NoiselessCentered15Turntable) {
-  expect_noiseless_point(noiseless(kCentered15), DeadbandMethod::kTurntable);
-}
 TEST(DeadbandMatrix, DISABLED_NoisyWrap20Injected) { expect_noisy_point(kWrap20, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, DISABLED_NoiselessWrap13Injected) { expect_noiseless_point(kWrap13, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, DISABLED_NoisyBipolar14Injected) { expect_noisy_point(kBipolar14, DeadbandMethod::kInjected); }

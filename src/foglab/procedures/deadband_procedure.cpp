@@ -187,7 +187,7 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
 // Whether the fit is a measurement (r.fit_ok, else r.fit_failure says why), with the half width's sd: the fit's
 // edges inside the swept input, finite uncertainties, residuals no larger than the record's noise allows; whatever
 // it did, the numbers written stay finite.
-void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
+void judge_fit(DeadbandResult& r, const SweptLoopModel& model, bool noise_free) {
   r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
@@ -238,10 +238,13 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
   // slow structure) and beyond kMaxResidualToHalfWidth of the band is a model that missed, whatever its covariance
   // says. (The second bound: the swept model is the phase loop's; the sample engine's gain loop and ADC leave about
   // 6 % of h in residuals around fits that read the band to 1 %.)
+  // A record without a random source has no noise to hide a misfit in: what its block differences show is the
+  // sawtooth's own structure (on a wide turntable span, as large as a misfit's residuals), so only the second bound
+  // applies.
   const double fit_half = 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s);
+  const double noise = noise_free ? 0.0 : r.raw.noise_rad_per_s;
   if (r.fit_ok && r.fit_failure.empty() &&
-      r.fit.residual_rms_rad_per_s > std::max(kMaxResidualToNoise * r.raw.noise_rad_per_s,
-                                              kMaxResidualToHalfWidth * fit_half)) {
+      r.fit.residual_rms_rad_per_s > std::max(kMaxResidualToNoise * noise, kMaxResidualToHalfWidth * fit_half)) {
     r.fit_failure = fmt::format("its residual rms ({:.3g} deg/h) is {:.1f} times the record's block noise ({:.3g} "
                                 "deg/h) and {:.0f} % of the half width: the model does not describe the record",
                                 rad_per_s_to_deg_per_h(r.fit.residual_rms_rad_per_s),
@@ -395,7 +398,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // The ARW the record's noise shows: sigma_phi = sqrt(2 D tau) per transit time, N = sigma_phi sqrt(tau) / K_s.
   r.arw_estimate_deg_per_sqrt_h =
       std::sqrt(2.0 * r.diffusion_rad2_per_s * d.tau_s) * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
-  judge_fit(r, model);
+  judge_fit(r, model, noise_free);
   if (r.fit_ok) {
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
     r.upper_rad_per_s = r.fit_upper_rad_per_s;
