@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foglab/config/derived.hpp"
@@ -98,13 +99,38 @@ void expect_noiseless_point(const MatrixGyro& g, DeadbandMethod method) {
   EXPECT_LE(std::abs(r.center_rad_per_s() - truth.center), 3.0 * r.center_sd_rad_per_s) << g.name;
 }
 
-void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method) {
+// The mean reported sd of the six seeds' half widths within 0.4x to 2.5x of their scatter. Six seeds: the sample
+// sd's own relative spread is about 1 / sqrt(2 * 5) = 32 %, inside those bounds.
+void expect_sd_matches_scatter(const MatrixGyro& g, const std::vector<double>& halves, double sd_sum) {
+  const double n = static_cast<double>(halves.size());
+  double mean = 0.0;
+  for (double x : halves) mean += x / n;
+  double var = 0.0;
+  for (double x : halves) var += (x - mean) * (x - mean) / (n - 1.0);
+  const double ratio = sd_sum / n / std::sqrt(var);
+  EXPECT_GE(ratio, 0.4) << g.name;
+  EXPECT_LE(ratio, 2.5) << g.name;
+}
+
+// Runs `one(config, seed, truth)` (returning the half width and its sd) on seeds 1-6 of the gyro, then compares the
+// sds with the scatter.
+template <class Run>
+void over_six_seeds(const MatrixGyro& g, Run one) {
   GyroConfig c = make_gyro(g);
   const Band truth = closed_form(c);
   std::vector<double> halves;
   double sd_sum = 0.0;
   for (std::int64_t seed = 1; seed <= 6; ++seed) {
     c.noise.seed = seed;
+    const auto [half, sd] = one(c, seed, truth);
+    halves.push_back(half);
+    sd_sum += sd;
+  }
+  expect_sd_matches_scatter(g, halves, sd_sum);
+}
+
+void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method) {
+  over_six_seeds(g, [&](const GyroConfig& c, std::int64_t seed, const Band& truth) {
     DeadbandOptions o;
     o.method = method;
     const DeadbandResult r = run_deadband(c, o);
@@ -117,17 +143,8 @@ void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method) {
         << r.half_width_sd_rad_per_s / truth.half;
     EXPECT_LE(std::abs(r.center_rad_per_s() - truth.center), 3.0 * r.center_sd_rad_per_s)
         << g.name << " seed " << seed;
-    halves.push_back(r.half_width_rad_per_s());
-    sd_sum += r.half_width_sd_rad_per_s;
-  }
-  double mean = 0.0;
-  for (double x : halves) mean += x / 6.0;
-  double var = 0.0;
-  for (double x : halves) var += (x - mean) * (x - mean) / 5.0;
-  // Six seeds: the sample sd's own relative spread is about 1 / sqrt(2 * 5) = 32 %, inside the 0.4x-2.5x bounds.
-  const double ratio = sd_sum / 6.0 / std::sqrt(var);
-  EXPECT_GE(ratio, 0.4) << g.name;
-  EXPECT_LE(ratio, 2.5) << g.name;
+    return std::pair{r.half_width_rad_per_s(), r.half_width_sd_rad_per_s};
+  });
 }
 
 // The points (name, L, D, lambda, N, architecture, k, sigma_R, output rate): tau/k from 0.12 s to 67 s.
@@ -173,12 +190,7 @@ void expect_adaptive_point(const MatrixGyro& g) {
 // The adaptive search under noise, over six seeds: the criteria of expect_noisy_point for each edge and the half
 // width (its sd: the bracket's and the locked ramp's spread, N / sqrt(2 T) per edge).
 void expect_noisy_adaptive_point(const MatrixGyro& g) {
-  GyroConfig c = make_gyro(g);
-  const Band truth = closed_form(c);
-  std::vector<double> halves;
-  double sd_sum = 0.0;
-  for (std::int64_t seed = 1; seed <= 6; ++seed) {
-    c.noise.seed = seed;
+  over_six_seeds(g, [&](const GyroConfig& c, std::int64_t seed, const Band& truth) {
     const AdaptiveSearchResult r = run_adaptive_search(c, DeadbandOptions{});
     EXPECT_TRUE(r.resolved) << g.name << " seed " << seed;
     EXPECT_LE(std::abs(r.lower_rad_per_s - (truth.center - truth.half)), 3.0 * r.lower_sd_rad_per_s)
@@ -189,16 +201,8 @@ void expect_noisy_adaptive_point(const MatrixGyro& g) {
         << (r.upper_rad_per_s - truth.center - truth.half) / truth.half << " of h";
     const double half = 0.5 * (r.upper_rad_per_s - r.lower_rad_per_s);
     EXPECT_LE(std::abs(half - truth.half), 3.0 * r.half_width_sd_rad_per_s) << g.name << " seed " << seed;
-    halves.push_back(half);
-    sd_sum += r.half_width_sd_rad_per_s;
-  }
-  double mean = 0.0;
-  for (double x : halves) mean += x / 6.0;
-  double var = 0.0;
-  for (double x : halves) var += (x - mean) * (x - mean) / 5.0;
-  const double ratio = sd_sum / 6.0 / std::sqrt(var);
-  EXPECT_GE(ratio, 0.4) << g.name;
-  EXPECT_LE(ratio, 2.5) << g.name;
+    return std::pair{half, r.half_width_sd_rad_per_s};
+  });
 }
 
 // A request the method cannot serve: one InputError naming why (exit 2 from the CLI), nothing run.
