@@ -187,7 +187,7 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
 // Whether the fit is a measurement (r.fit_ok, else r.fit_failure says why), with the half width's sd: the fit's
 // edges inside the swept input, finite uncertainties, residuals no larger than the record's noise allows; whatever
 // it did, the numbers written stay finite.
-void judge_fit(DeadbandResult& r, const SweptLoopModel& model, bool fit_ks_factor) {
+void judge_fit(DeadbandResult& r, const SweptLoopModel& model, bool noise_free, bool fit_ks_factor) {
   r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
@@ -239,10 +239,13 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model, bool fit_ks_facto
   // slow structure) and beyond kMaxResidualToHalfWidth of the band is a model that missed, whatever its covariance
   // says. (The second bound: the swept model is the phase loop's; the sample engine's gain loop and ADC leave about
   // 6 % of h in residuals around fits that read the band to 1 %.)
+  // A record without a random source has no noise to hide a misfit in: what its block differences show is the
+  // sawtooth's own structure (on a wide turntable span, as large as a misfit's residuals), so only the second bound
+  // applies.
   const double fit_half = 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s);
+  const double noise = noise_free ? 0.0 : r.raw.noise_rad_per_s;
   if (r.fit_ok && r.fit_failure.empty() &&
-      r.fit.residual_rms_rad_per_s > std::max(kMaxResidualToNoise * r.raw.noise_rad_per_s,
-                                              kMaxResidualToHalfWidth * fit_half)) {
+      r.fit.residual_rms_rad_per_s > std::max(kMaxResidualToNoise * noise, kMaxResidualToHalfWidth * fit_half)) {
     r.fit_failure = fmt::format("its residual rms ({:.3g} deg/h) is {:.1f} times the record's block noise ({:.3g} "
                                 "deg/h) and {:.0f} % of the half width: the model does not describe the record",
                                 rad_per_s_to_deg_per_h(r.fit.residual_rms_rad_per_s),
@@ -348,7 +351,14 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   return o;
 }
 
-DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method, bool fit_ks_factor) {
+bool simulation_is_noise_free(const GyroConfig& c) {
+  const SuppressionMethod m = c.suppression.method;
+  return c.noise.arw_deg_per_sqrt_h == 0.0 && m != SuppressionMethod::kRandomWalkModulation &&
+         m != SuppressionMethod::kRandomDither;
+}
+
+DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method, bool noise_free,
+                             bool fit_ks_factor) {
   const DerivedQuantities d = derive(c);
   FOGLAB_CHECK(record.input_rad_per_s.size() == record.size() && record.output_rad_per_s.size() == record.size() &&
                    record.resets.size() == record.size(),
@@ -376,7 +386,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
   // lock as a narrower band: it only starts the fit of the ramp density, which models them.
-  r.diffusion_rad2_per_s = ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
+  r.diffusion_rad2_per_s = noise_free ? 0.0 : ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
   const bool noisy = start.scale > 0.0 &&
                      model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
   if (r.raw.found && start.scale > 0.0) {
@@ -394,7 +404,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // The ARW the record's noise shows: sigma_phi = sqrt(2 D tau) per transit time, N = sigma_phi sqrt(tau) / K_s.
   r.arw_estimate_deg_per_sqrt_h =
       std::sqrt(2.0 * r.diffusion_rad2_per_s * d.tau_s) * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
-  judge_fit(r, model, fit_ks_factor);
+  judge_fit(r, model, noise_free, fit_ks_factor);
   if (r.fit_ok) {
     r.lower_rad_per_s = r.fit_lower_rad_per_s;
     r.upper_rad_per_s = r.fit_upper_rad_per_s;
@@ -522,7 +532,7 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
     rec = record_sweep(engine, duration, o);
     gyro_time_s = engine.time_s();
   }
-  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method);
+  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method, simulation_is_noise_free(c));
   r.gyro_time_s = gyro_time_s;
   r.options = o;
   r.options.progress = nullptr;

@@ -36,10 +36,16 @@ DeadbandResult run_deadband(const GyroConfig& config, const DeadbandOptions& opt
 template <class Engine>
 SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions& o);
 
-// Steps 1 and 2 on a record already taken (also for the analysis of logs). fit_ks_factor: the config is a log's
-// stand-in (log_gyro.hpp), whose tau and K_s are not known: the fit frees K_s too (SweptModelParams::ks_factor), so
-// that the band and T = tau / k are fitted apart.
+// Steps 1 and 2 on a record already taken (also for the analysis of logs). noise_free: the record was simulated
+// from `config` without any random source ([noise] ARW 0, no random suppression), so the deterministic fit is the
+// model, whatever the record's block differences (a sine's or a coarse ramp's structure) suggest; a log's analysis
+// leaves it false and decides from the record's noise. fit_ks_factor: the config is a log's stand-in (log_gyro.hpp),
+// whose tau and K_s are not known: the fit frees K_s too (SweptModelParams::ks_factor), so that the band and
+// T = tau / k are fitted apart.
 DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method,
-                             bool fit_ks_factor = false);
+                             bool noise_free = false, bool fit_ks_factor = false);
+
+// Whether a run of `config` draws no random number: no ARW, and no suppression that randomises the modulation.
+bool simulation_is_noise_free(const GyroConfig& config);
 
 }  // namespace foglab

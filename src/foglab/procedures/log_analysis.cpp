@@ -91,7 +91,7 @@ double plateau_time_constant(const ZeroOutputReading& z) {
 
 // The procedures' analysis on the stand-in gyro of the log (log_gyro.hpp), its K_s fitted too.
 DeadbandResult stand_in_analysis(const SweepRecord& record, const GyroConfig& stand_in) {
-  return analyze_sweep(stand_in, record, DeadbandMethod::kInjected, /*fit_ks_factor=*/true);
+  return analyze_sweep(stand_in, record, DeadbandMethod::kInjected, /*noise_free=*/false, /*fit_ks_factor=*/true);
 }
 
 void fill_fit(AnalyzeResult& out, const DeadbandResult& m, double plateau_tc) {
