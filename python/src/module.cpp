@@ -155,6 +155,7 @@ LogOptions log_options(const py::object& log, const py::object& rate_col, const 
   o.time_col = columns_text(time_col);
   o.applied_col = columns_text(applied_col);
   o.units = units;
+  o.units_given = units != LogOptions{}.units;  // the keyword's default leaves the column names' units
   if (!gyro.is_none()) {
     o.gyro = py::isinstance<Gyro>(gyro) ? gyro.cast<const Gyro&>().config.source_file : path_text(gyro);
     if (o.gyro.empty()) throw InputError("--gyro: a Gyro built from text has no file; give its path");

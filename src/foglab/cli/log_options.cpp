@@ -21,8 +21,9 @@ void add_log_options(CLI::App& app, LogOptions& o, bool with_applied, std::size_
     app.add_option("--applied-col", o.applied_col, "applied-rate column (default applied_deg_per_h)")->type_name("C");
   }
   app.add_option("--units", o.units,
-                 "rate unit of columns whose name gives none (rate_deg_per_h, 'rate [dph]' do): deg/h, deg/s, rad/s, "
-                 "lsb (default deg/h)")
+                 "rate unit of the log: deg/h, deg/s, rad/s, lsb (default: the unit a column's name gives, as "
+                 "rate_deg_per_h or 'rate [dps]', else deg/h)")
+      ->each([&o](const std::string&) { o.units_given = true; })
       ->type_name("U");
   app.add_option("--gyro", o.gyro,
                  with_applied ? "gyro configuration: adds k = tau/T and the LSB size (--units lsb, LSB columns), "

@@ -41,16 +41,17 @@ AllanLogResult analyze_allan_log(const LogOptions& o, const AllanOptions& opt,
     if (progress && hint > 0.0) progress(rows_read, hint);
     if (check) {
       try {
-        for (std::size_t r = 0; r < rows; ++r) check->add(block[r * width + width - 1], log.reader->line_of(r));
+        for (std::size_t r = 0; r < rows; ++r) {
+          check->add(block[r * width + width - 1] * log.time_factor, log.reader->line_of(r));
+        }
       } catch (const InputError& e) {
         if (log.assumed.empty()) throw;
         throw InputError(std::string(e.what()) + " (column 0 taken as time: give --rate-col and --rate-hz if it is not)");
       }
     }
-    if (log.to_deg_per_h != 1.0) {
-      for (std::size_t r = 0; r < rows; ++r) {
-        for (std::size_t c = 0; c < nrates; ++c) block[r * width + c] *= log.to_deg_per_h;
-      }
+    for (std::size_t c = 0; c < nrates; ++c) {
+      if (log.rate_factors[c] == 1.0) continue;
+      for (std::size_t r = 0; r < rows; ++r) block[r * width + c] *= log.rate_factors[c];
     }
     for (std::size_t c = 0; c < nrates; ++c) angles[c].add_strided(block.data() + c, rows, width);
   }

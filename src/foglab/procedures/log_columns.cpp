@@ -21,15 +21,26 @@ enum class Kind { kRate, kTime, kAngle };
 struct Unit {
   std::string_view spelling;
   Kind kind;
-  double factor;  // to deg/h, s or deg; lsb: 0 (the gyro's)
+  double factor;             // to deg/h, s or deg; lsb: 0 (the gyro's)
+  std::string_view written;  // as messages write it
 };
 constexpr std::array kUnits{
-    Unit{"deg/h", Kind::kRate, 1.0},     Unit{"dph", Kind::kRate, 1.0},    Unit{"deg_per_h", Kind::kRate, 1.0},
-    Unit{"deg/s", Kind::kRate, 3600.0},  Unit{"dps", Kind::kRate, 3600.0}, Unit{"deg_per_s", Kind::kRate, 3600.0},
-    Unit{"rad/s", Kind::kRate, kDegPerRad * 3600.0}, Unit{"rad_per_s", Kind::kRate, kDegPerRad * 3600.0},
-    Unit{"lsb", Kind::kRate, 0.0},       Unit{"s", Kind::kTime, 1.0},      Unit{"ms", Kind::kTime, 1e-3},
-    Unit{"us", Kind::kTime, 1e-6},       Unit{"min", Kind::kTime, 60.0},   Unit{"h", Kind::kTime, 3600.0},
-    Unit{"deg", Kind::kAngle, 1.0},      Unit{"rad", Kind::kAngle, kDegPerRad}};
+    Unit{"deg/h", Kind::kRate, 1.0, "deg/h"},
+    Unit{"dph", Kind::kRate, 1.0, "deg/h"},
+    Unit{"deg_per_h", Kind::kRate, 1.0, "deg/h"},
+    Unit{"deg/s", Kind::kRate, 3600.0, "deg/s"},
+    Unit{"dps", Kind::kRate, 3600.0, "deg/s"},
+    Unit{"deg_per_s", Kind::kRate, 3600.0, "deg/s"},
+    Unit{"rad/s", Kind::kRate, kDegPerRad * 3600.0, "rad/s"},
+    Unit{"rad_per_s", Kind::kRate, kDegPerRad * 3600.0, "rad/s"},
+    Unit{"lsb", Kind::kRate, 0.0, "lsb"},
+    Unit{"s", Kind::kTime, 1.0, "s"},
+    Unit{"ms", Kind::kTime, 1e-3, "ms"},
+    Unit{"us", Kind::kTime, 1e-6, "us"},
+    Unit{"min", Kind::kTime, 60.0, "min"},
+    Unit{"h", Kind::kTime, 3600.0, "h"},
+    Unit{"deg", Kind::kAngle, 1.0, "deg"},
+    Unit{"rad", Kind::kAngle, kDegPerRad, "rad"}};
 
 const Unit* find_unit(std::string_view u) {
   for (const Unit& x : kUnits) {
@@ -66,6 +77,11 @@ std::string unit_error(std::string_view column, const std::string& path, std::st
 }
 
 }  // namespace
+
+std::string_view written_unit(std::string_view unit) {
+  const Unit* u = find_unit(unit);
+  return u ? u->written : unit;
+}
 
 ColumnName parse_column_name(std::string_view name, const std::string& path) {
   ColumnName c;

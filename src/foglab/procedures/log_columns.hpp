@@ -4,6 +4,7 @@
 // applied (deg/s)); case and surrounding blanks do not matter. Units:
 //   rates  deg/h dph deg_per_h, deg/s dps deg_per_s, rad/s rad_per_s, lsb (needs the gyro's LSB: --gyro)
 //   times  s, ms, us, min, h          angles  deg, rad
+// (a rate column's unit holds unless --units is given: procedures/rate_log.hpp).
 // A bracketed unit that is none of these is an error naming the column and the unit. Roles by base name:
 //   time: t, time, timestamp;  output: rate, output, out, omega, gyro, measured;
 //   applied: applied, input, reference, ref, injected;  table angle: table_angle, angle, azimuth, table_azimuth;
@@ -32,6 +33,8 @@ ColumnName parse_column_name(std::string_view name, const std::string& path);
 std::optional<double> rate_factor_of(const ColumnName& c, std::string_view column, const std::string& path,
                                      double lsb_to_deg_per_h);
 std::optional<double> time_factor_of(const ColumnName& c, std::string_view column, const std::string& path);
+// A unit as messages write it (dph, deg_per_h: deg/h).
+std::string_view written_unit(std::string_view unit);
 std::optional<double> angle_factor_of(const ColumnName& c, std::string_view column, const std::string& path);
 
 }  // namespace foglab

@@ -197,13 +197,15 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
   // Each column's unit: its name's, else --units (rates), s (time) or deg (angle).
   const double lsb = o.gyro.empty() ? 0.0 : derive(load_gyro_config(o.gyro)).lsb_rate_deg_per_h;
   const auto& cols = r.columns();
-  for (std::size_t c : log.rate_columns) {
-    log.rate_factors.push_back(rate_factor_of(names[c], cols[c], o.path, lsb).value_or(log.to_deg_per_h));
-  }
-  if (log.applied_column) {
-    log.applied_factor = rate_factor_of(names[*log.applied_column], cols[*log.applied_column], o.path, lsb)
-                             .value_or(log.to_deg_per_h);
-  }
+  // A rate column's factor and the unit its bound names: --units when given, else its name's, else --units' default.
+  std::vector<std::string> rate_units;
+  const auto rate_factor = [&](std::size_t c) {
+    const std::optional<double> named = o.units_given ? std::nullopt : rate_factor_of(names[c], cols[c], o.path, lsb);
+    rate_units.push_back(named ? std::string(written_unit(names[c].unit)) : o.units);
+    return named.value_or(log.to_deg_per_h);
+  };
+  for (std::size_t c : log.rate_columns) log.rate_factors.push_back(rate_factor(c));
+  if (log.applied_column) log.applied_factor = rate_factor(*log.applied_column);
   if (log.angle_column) {
     log.angle_factor = angle_factor_of(names[*log.angle_column], cols[*log.angle_column], o.path).value_or(1.0);
   }
@@ -212,10 +214,12 @@ OpenedLog open_rate_log(const LogOptions& o, bool want_applied, bool allow_sever
   }
   std::vector<std::size_t> selected = log.rate_columns;
   std::vector<std::optional<ValueBound>> bounds;
-  for (double f : log.rate_factors) bounds.emplace_back(rate_bound(f, f == log.to_deg_per_h ? o.units : "deg/h"));
+  for (std::size_t i = 0; i < log.rate_factors.size(); ++i) {
+    bounds.emplace_back(rate_bound(log.rate_factors[i], rate_units[i]));
+  }
   if (log.applied_column) {
     selected.push_back(*log.applied_column);
-    bounds.emplace_back(rate_bound(log.applied_factor, log.applied_factor == log.to_deg_per_h ? o.units : "deg/h"));
+    bounds.emplace_back(rate_bound(log.applied_factor, rate_units.back()));
   }
   if (log.resets_column) {
     selected.push_back(*log.resets_column);

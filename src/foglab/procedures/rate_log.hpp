@@ -47,6 +47,7 @@ struct LogOptions {
   std::string time_col;     // "" = time_s when present, "none" = ignore the time column
   std::string applied_col;  // analyze: "" = applied_deg_per_h when present
   std::string units = "deg/h";
+  bool units_given = false;  // --units was given: it overrides the units that column names give
   std::string gyro;         // a gyro config, for units lsb
   double rate_hz = 0.0;     // nominal sample rate, 0 = from the time column
   std::size_t max_rows = kDefaultMaxLogRows;
