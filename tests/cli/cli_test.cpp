@@ -228,4 +228,25 @@ TEST_F(Cli, ProgressOnlyOnATerminalOrWhenAsked) {
   EXPECT_NE(tty.out.find("foglab simulate: 100.0 %, done in"), std::string::npos) << tty.out;
 }
 
+// After the sweep, the fit of the swept loop is a phase of the same line (io/progress.hpp): a 6000 s sweep of the
+// paper's gyro records for 3 s or more (at most 2000 gyro s/s here), past the 2 s delay, so the fit's first
+// report draws "fitting the swept loop, iteration 0" at once however fast the fit is. --json on a terminal
+// (script(1)) shows no progress at all.
+TEST_F(Cli, ProgressShowsTheFitPhaseAfterTheSweep) {
+  const std::string args = "deadband " + example() + " --method injected --sweep-rate 4.8e-5 --no-points";
+  const RunResult asked = run(args + " --json --progress");
+  ASSERT_EQ(asked.status, 0) << asked.err;
+  EXPECT_NE(asked.err.find("gyro s/s"), std::string::npos) << asked.err;
+  const std::size_t fit = asked.err.find("foglab deadband: fitting the swept loop, iteration 0, ");
+  EXPECT_NE(fit, std::string::npos) << asked.err;
+  EXPECT_LT(asked.err.find("gyro s/s"), fit) << asked.err;  // the sweep's line first, then the fit's
+  EXPECT_NE(asked.err.find("foglab deadband: 100.0 %, done in", fit), std::string::npos) << asked.err;
+  EXPECT_TRUE(nlohmann::json::accept(asked.out));
+  const RunResult tty = run("-c '" + std::string(FOGLAB_CLI) + " " + args + " --json' /dev/null", "script -qe");
+  ASSERT_EQ(tty.status, 0) << tty.out;
+  EXPECT_EQ(tty.out.find("fitting"), std::string::npos) << tty.out;
+  EXPECT_EQ(tty.out.find("gyro s/s"), std::string::npos) << tty.out;
+  EXPECT_EQ(tty.out.find("done in"), std::string::npos) << tty.out;
+}
+
 }  // namespace

@@ -1,6 +1,7 @@
 // The progress line of io/progress.hpp with an injected clock: silent for the first 2 s, then at most one line per
 // 0.2 s, each "label: f %, rate unit/s, t s left" with f = done / total, rate = done / elapsed and
-// t = (total - done) / rate; finish() ends the line only when one was drawn. And when it shows at all.
+// t = (total - done) / rate; finish() ends the line only when one was drawn; a fit's phase after the run on the
+// same line. And when it shows at all.
 #include "foglab/io/progress.hpp"
 
 #include <sstream>
@@ -56,6 +57,57 @@ TEST(Progress, AShortRunPrintsNothingAtAll) {
   }
   p.finish();
   EXPECT_EQ(out.str(), "");
+}
+
+// After the run, a fit's phase: "label: fitting <fit>, <part> i of n, iteration j, t s" with t the time since the
+// phase began; a new phase is drawn at once (past the delay), its updates throttled as the run's.
+TEST(Progress, FitPhaseFollowsTheRunOnTheSameLine) {
+  EXPECT_EQ(phase_line("foglab deadband", "fitting the swept loop", "pass 1 of 2, iteration 3", 2.14),
+            "foglab deadband: fitting the swept loop, pass 1 of 2, iteration 3, 2.1 s");
+  EXPECT_EQ(phase_line("x", "sizing", "", 0.0), "x: sizing, 0.0 s");
+  EXPECT_EQ(Progress::fit_phase_name({"the swept loop", "pass", 1, 2, 3}), "fitting the swept loop");
+  EXPECT_EQ(Progress::fit_phase_detail({"the swept loop", "pass", 1, 2, 3}), "pass 1 of 2, iteration 3");
+  EXPECT_EQ(Progress::fit_phase_detail({"the swept loop", "", 1, 1, 7}), "iteration 7");
+
+  double now = 0.0;
+  std::ostringstream out;
+  Progress p("foglab deadband", 100.0, "gyro s", out, [&] { return now; });
+  now = 2.5;
+  p.update(50.0);  // 50 %, 20 gyro s/s, 2.5 s left
+  const std::string run = "\rfoglab deadband:  50.0 %, 20 gyro s/s, 2.5 s left";
+  EXPECT_EQ(out.str(), run);
+  now = 2.55;  // 0.05 s later the fit starts: its phase shows at once (the run's line is 49 characters)
+  p.fit({"the swept loop", "pass", 1, 2, 0});
+  const std::string pass1 = "\rfoglab deadband: fitting the swept loop, pass 1 of 2, iteration 0, 0.0 s";
+  EXPECT_EQ(out.str(), run + pass1);
+  now = 2.6;  // an iteration 0.05 s later: throttled
+  p.fit({"the swept loop", "pass", 1, 2, 1});
+  EXPECT_EQ(out.str(), run + pass1);
+  now = 3.85;  // 1.3 s into the phase
+  p.fit({"the swept loop", "pass", 1, 2, 2});
+  const std::string iter2 = "\rfoglab deadband: fitting the swept loop, pass 1 of 2, iteration 2, 1.3 s";
+  EXPECT_EQ(out.str(), run + pass1 + iter2);
+  now = 3.9;  // a new phase: drawn at once (0.05 s after the last line), its clock from 0
+  p.fit({"the noise-aware model", "pass", 2, 2, 0});
+  const std::string pass2 = "\rfoglab deadband: fitting the noise-aware model, pass 2 of 2, iteration 0, 0.0 s";
+  EXPECT_EQ(out.str(), run + pass1 + iter2 + pass2);
+  now = 6.0;
+  p.finish();  // the run's end, padded to the longest line drawn (79 characters, the last phase's)
+  EXPECT_TRUE(out.str().ends_with("\rfoglab deadband: 100.0 %, done in 6.0 s" + std::string(79 - 39, ' ') + "\n"))
+      << out.str();
+}
+
+TEST(Progress, AFitWithinTheDelayPrintsNothing) {
+  double now = 0.0;
+  std::ostringstream out;
+  Progress p("foglab analyze", 0.0, "samples", out, [&] { return now; });
+  for (int i = 0; i < 19; ++i) {
+    now = 0.1 * i;
+    p.fit({"the swept model", "stage", 1 + i / 5, 4, i % 5});
+  }
+  p.finish();
+  EXPECT_EQ(out.str(), "");
+  EXPECT_FALSE(p.drawn());
 }
 
 TEST(Progress, ShownOnATerminalUnlessJsonOrQuietOrForced) {

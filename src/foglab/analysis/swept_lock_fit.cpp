@@ -336,13 +336,16 @@ struct SweptLockProblem {
 // One stage of Levenberg-Marquardt on the problem's current window (levenberg_marquardt.hpp: central differences in
 // the fit's coordinates, Marquardt's diagonal scaling). Returns false when the model's domain or its step budget ends within
 // a difference step (the fit fails).
+// on_iteration (may be empty) is told the iterations done in the stage, 0 at its start.
 bool lm_stage(SweptLockProblem& pb, const std::array<double, kParams>& steps, Vec& v, double& cost,
-              Eigen::MatrixXd& jac, double& lambda, SweptLockFit& fit) {
+              Eigen::MatrixXd& jac, double& lambda, SweptLockFit& fit,
+              const std::function<void(int)>& on_iteration) {
   Eigen::VectorXd res;
   cost = pb.residuals(v, res);
   jac.resize(res.size(), kParams);
   fit.converged = false;
   for (int iter = 0; iter < 60; ++iter) {
+    if (on_iteration) on_iteration(iter);
     ++fit.iterations;
     auto residuals = [&](const Vec& x, Eigen::VectorXd& out) { return std::isfinite(pb.residuals(x, out)); };
     if (!lm::jacobian<kParams>(residuals, v, steps, nullptr, jac)) return false;
@@ -408,11 +411,21 @@ void set_uncertainties(SweptLockFit& fit, const Eigen::MatrixXd& jac, double s2,
   fit.half_width_sigma_rad_per_s = half * fit.sigma.span_rad_per_s;
 }
 
+// The window's sample count at the first stage of the continuation (the first eighth, at least 10 samples).
+Eigen::Index first_window(Eigen::Index total) { return std::min<Eigen::Index>(total, std::max<Eigen::Index>(10, total / 8)); }
+
 }  // namespace
+
+int swept_lock_fit_stages(std::size_t first_sample, std::size_t end) {
+  const auto total = static_cast<Eigen::Index>(end > first_sample ? end - first_sample : 0);
+  int stages = 1;
+  for (Eigen::Index n = first_window(total); n < total; n = std::min(total, 2 * n)) ++stages;
+  return stages + 2;
+}
 
 SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a, std::span<const double> y,
                             LockArchitecture arch, const SweptLockParams& guess, const SweepStart& start,
-                            std::size_t end, std::size_t block) {
+                            std::size_t end, std::size_t block, const SweptLockFitObserver& observer) {
   FOGLAB_CHECK(t.size() == a.size() && a.size() == y.size(), "columns of equal length");
   FOGLAB_CHECK(start.first_sample + 10 <= end && end <= y.size(), "fit needs 10 samples");
   FOGLAB_CHECK(block >= 1, "block >= 1");
@@ -425,7 +438,7 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
   SweptLockParams first = guess;
   first.start_time_s = 0.5 * (pb.coords.lo + pb.coords.hi);
   const auto total = static_cast<Eigen::Index>(end - start.first_sample);
-  pb.n = std::min<Eigen::Index>(total, std::max<Eigen::Index>(10, total / 8));
+  pb.n = first_window(total);
   pb.window_eps = guess.scale_error;
   Vec v = pb.coords.pack(first);
   Eigen::VectorXd res;
@@ -442,9 +455,14 @@ SweptLockFit fit_swept_lock(std::span<const double> t, std::span<const double> a
   double lambda = 1e-3;
   // Continuation: the sawtooth after the exit is a long oscillation whose phase the parameters move, so the cost
   // has many minima far from the lock. Fit the first eighth of the samples (entry and lock), then double the window.
+  const int stages = swept_lock_fit_stages(start.first_sample, end);
+  int stage = 0;
+  std::function<void(int)> on_iteration;
+  if (observer) on_iteration = [&](int iterations) { observer(stage, stages, iterations); };
   for (int far_passes = 0;;) {
     pb.window_eps = v(1);
-    if (!lm_stage(pb, steps, v, cost, jac, lambda, fit)) {
+    ++stage;
+    if (!lm_stage(pb, steps, v, cost, jac, lambda, fit, on_iteration)) {
       fit.failed = true;
       return fit;
     }

@@ -35,6 +35,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -110,12 +111,22 @@ struct SweptLockFit {
   bool failed = false;  // the model could not follow the record (see kStepsPerSample): no result
 };
 
+// The fit's stages at most, for a window [first_sample, end): one per window of the continuation (the first eighth,
+// doubled up to the whole window), then the pass with the far blocks and the one that weights them by their scatter.
+int swept_lock_fit_stages(std::size_t first_sample, std::size_t end);
+
+// Called with the stage (1 .. stages, as swept_lock_fit_stages counts them; the last one may be skipped) and the
+// iterations done in it, at the stage's start and after each iteration (a progress line's; the fit does not depend
+// on it).
+using SweptLockFitObserver = std::function<void(int stage, int stages, int iterations)>;
+
 // Needs at least 10 samples from start.first_sample; `guess` seeds bias, eps, h and T (t_r: the middle of the
 // sample before start.first_sample).
 // Samples outside [start.first_sample - 1, end) enter as block means of `block` samples (choose blocks of many
 // reset periods: ~20 T).
 SweptLockFit fit_swept_lock(std::span<const double> time_s, std::span<const double> applied,
                             std::span<const double> output, LockArchitecture arch, const SweptLockParams& guess,
-                            const SweepStart& start, std::size_t end, std::size_t block);
+                            const SweepStart& start, std::size_t end, std::size_t block,
+                            const SweptLockFitObserver& observer = {});
 
 }  // namespace foglab

@@ -34,7 +34,12 @@ int run_analyze(const AnalyzeCliOptions& o) {
   std::optional<GyroConfig> gyro;
   if (!o.log.gyro.empty()) gyro = load_gyro_config(o.log.gyro);
   const SweepLog log = read_sweep_log(o.log);
-  const AnalyzeResult result = analyze_log(log, analyze_options_from(o.run), gyro ? &*gyro : nullptr);
+  // The log-only fit of a long sweep runs for minutes: its stages on the progress line.
+  const std::unique_ptr<Progress> progress = make_command_progress("analyze", 0.0, "samples", o.common, o.report);
+  FitObserver observer;
+  if (progress) observer = [&progress](const FitProgress& f) { progress->fit(f); };
+  const AnalyzeResult result = analyze_log(log, analyze_options_from(o.run), gyro ? &*gyro : nullptr, observer);
+  if (progress) progress->finish();
   const nlohmann::ordered_json j = to_json(result);
   write_analyze_report(o.report.path, log, result, gyro ? &*gyro : nullptr, j);
   if (o.common.json) {

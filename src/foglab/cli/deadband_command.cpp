@@ -56,7 +56,10 @@ int run_deadband_cli(const DeadbandCliOptions& o) {
   check_run_time("deadband", opt.method == DeadbandMethod::kInjected ? "--sweep-rate" : "--table-rate",
                  sweep_duration_s(opt) / derive(config).tau_s, opt.engine, config, o.allow_long, o.common.quiet);
   const std::unique_ptr<Progress> progress = make_command_progress("deadband", 0.0, "gyro s", o.common, o.report);
-  if (progress) opt.progress = [&progress](double done_s, double total_s) { progress->update(done_s, total_s); };
+  if (progress) {
+    opt.progress = [&progress](double done_s, double total_s) { progress->update(done_s, total_s); };
+    opt.fit_progress = [&progress](const FitProgress& f) { progress->fit(f); };
+  }
   const DeadbandResult r = run_deadband(config, opt);
   if (progress) progress->finish();
   for (const std::string& w : r.warnings) std::cerr << "foglab deadband: warning: " << w << '\n';

@@ -19,6 +19,18 @@ std::string progress_line(const std::string& label, double done, double total, c
   return line;
 }
 
+std::string phase_line(const std::string& label, std::string_view name, std::string_view detail, double elapsed_s) {
+  if (detail.empty()) return fmt::format("{}: {}, {:.1f} s", label, name, elapsed_s);
+  return fmt::format("{}: {}, {}, {:.1f} s", label, name, detail, elapsed_s);
+}
+
+std::string Progress::fit_phase_name(const FitProgress& f) { return fmt::format("fitting {}", f.fit); }
+
+std::string Progress::fit_phase_detail(const FitProgress& f) {
+  if (f.part.empty()) return fmt::format("iteration {}", f.iteration);
+  return fmt::format("{} {} of {}, iteration {}", f.part, f.index, f.count, f.iteration);
+}
+
 Progress::Progress(std::string label, double total, std::string unit, std::ostream& out, Clock clock, double delay_s,
                    double interval_s)
     : label_(std::move(label)), total_(total), unit_(std::move(unit)), out_(out), clock_(std::move(clock)),
@@ -30,8 +42,25 @@ void Progress::update(double done, double total) {
   const double now = clock_();
   const double elapsed = now - start_s_;
   if (elapsed < delay_s_ || now - last_s_ < interval_s_) return;
+  draw(progress_line(label_, done, total_, unit_, elapsed), now);
+}
+
+void Progress::phase(std::string_view name, std::string_view detail) {
+  if (finished_) return;
+  const double now = clock_();
+  if (name != phase_) {
+    phase_.assign(name);
+    phase_start_s_ = now;
+    phase_drawn_ = false;
+  }
+  // A new phase shows at once (past the delay); its updates at most once per interval.
+  if (now - start_s_ < delay_s_ || (phase_drawn_ && now - last_s_ < interval_s_)) return;
+  draw(phase_line(label_, phase_, detail, now - phase_start_s_), now);
+  phase_drawn_ = true;
+}
+
+void Progress::draw(std::string line, double now) {
   last_s_ = now;
-  std::string line = progress_line(label_, done, total_, unit_, elapsed);
   const std::size_t len = line.size();
   if (len < width_) line.append(width_ - len, ' ');  // blank what a longer line left
   width_ = std::max(width_, len);

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "foglab/core/enum_names.hpp"
+#include "foglab/core/fit_progress.hpp"
 #include "foglab/loop/engine_kind.hpp"
 
 namespace foglab {
@@ -35,6 +36,8 @@ struct DeadbandOptions {
   std::string trace_path;
   // Called once per analysis block of the recording with the gyro time done and the sweep's total (s); may be empty.
   std::function<void(double done_s, double total_s)> progress;
+  // Follows the fit of the recorded sweep once the recording is done (analyze_sweep); may be empty.
+  FitObserver fit_progress;
 };
 
 }  // namespace foglab

@@ -325,7 +325,8 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   return o;
 }
 
-DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method) {
+DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method,
+                             const FitObserver& observer) {
   const DerivedQuantities d = derive(c);
   FOGLAB_CHECK(record.input_rad_per_s.size() == record.size() && record.output_rad_per_s.size() == record.size() &&
                    record.resets.size() == record.size(),
@@ -356,14 +357,22 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   r.diffusion_rad2_per_s = ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
   const bool noisy = start.scale > 0.0 &&
                      model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
+  const int passes = noisy ? 2 : 1;
+  const auto pass = [&](std::string_view what, int index) -> std::function<void(int)> {
+    if (!observer) return {};
+    return [&observer, what, index, passes](int i) { observer({what, passes > 1 ? "pass" : "", index, passes, i}); };
+  };
   if (r.raw.found && start.scale > 0.0) {
-    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100);
+    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
+                            pass("the swept loop", 1));
   }
   if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {
+    const std::function<void(int)> noise_aware = pass("the noise-aware model", 2);
+    if (noise_aware) noise_aware(0);  // sizing the density model's time steps takes a few predictions
     model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
     model.prepare_schedule(r.record, r.fit.window.first, r.fit.window.last, r.fit.window.initial_ramp_rad,
                            r.fit.params);
-    r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30);
+    r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30, noise_aware);
     r.fit_model = FitModel::kNoiseAware;
     model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);  // for the exit time's spread below
   }
@@ -499,10 +508,11 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
     rec = record_sweep(engine, duration, o);
     gyro_time_s = engine.time_s();
   }
-  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method);
+  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method, o.fit_progress);
   r.gyro_time_s = gyro_time_s;
   r.options = o;
   r.options.progress = nullptr;
+  r.options.fit_progress = nullptr;
   if (r.source != BandSource::kFit) {
     // The best estimate is then only the model-free reading, which noise and the sweep's lag shift: say so.
     r.warnings.push_back(fmt::format("the swept-model fit failed{}; the band reported is the {} reading (a slower "

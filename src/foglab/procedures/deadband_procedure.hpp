@@ -36,7 +36,10 @@ DeadbandResult run_deadband(const GyroConfig& config, const DeadbandOptions& opt
 template <class Engine>
 SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions& o);
 
-// Steps 1 and 2 on a record already taken (also for the analysis of logs).
-DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method);
+// Steps 1 and 2 on a record already taken (also for the analysis of logs). observer (may be empty) follows the fit:
+// "the swept loop", pass 1, then for a noisy record "the noise-aware model", pass 2 of 2 (iteration 0 also while
+// the noise-aware model's time steps are sized).
+DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method,
+                             const FitObserver& observer = {});
 
 }  // namespace foglab

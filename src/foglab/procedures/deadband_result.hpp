@@ -78,7 +78,7 @@ struct DeadbandResult {
   FitModel fit_model = FitModel::kDeterministic;
   SweepRecord record;
   // The gyro and the run: what the JSON echoes.
-  DeadbandOptions options;  // as run, with the defaults filled in (progress cleared)
+  DeadbandOptions options;  // as run, with the defaults filled in (progress and fit_progress cleared)
   CrosstalkSource crosstalk_source = CrosstalkSource::kFeedback;
   double lsb_rate_rad_per_s = 0.0;
   std::int64_t seed = 0;

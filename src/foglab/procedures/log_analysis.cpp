@@ -78,9 +78,9 @@ SweepRecord record_of(const SweepLog& s) {
 // With a phase-domain crosstalk model: the dead-band procedures' own analysis on the record. The procedures'
 // reading bounds the lock by the ramp's resets: a log without a `resets` column takes the log-only fit.
 std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, const SweepLog& s,
-                                                  const SweepRecord& record) {
+                                                  const SweepRecord& record, const FitObserver& observer) {
   if (!has_phase_crosstalk(config.crosstalk) || s.size() < 64 || s.resets.size() != s.size()) return std::nullopt;
-  DeadbandResult r = analyze_sweep(config, record, DeadbandMethod::kInjected);
+  DeadbandResult r = analyze_sweep(config, record, DeadbandMethod::kInjected, observer);
   if (!r.fit_ok) return std::nullopt;
   return r;
 }
@@ -112,7 +112,7 @@ SweptLockParams fit_guess(const SweepLog& s, std::span<const Block> blocks, cons
 // the fit. Keep the one whose window fits best, a converged one first.
 std::optional<SweptLockFit> fit_log_only(const SweepLog& s, std::span<const Block> blocks,
                                          const ZeroOutputInterval& zone, LockArchitecture arch,
-                                         std::size_t block_size) {
+                                         std::size_t block_size, const FitObserver& observer) {
   const SweptLockParams guess = fit_guess(s, blocks, zone, arch);
   const double sign = zone.sweep_rate_rad_per_s2 >= 0.0 ? 1.0 : -1.0;
   const std::size_t end = find_sweep_end(s.output_rad_per_s, blocks[zone.first_block + zone.blocks - 1].first +
@@ -120,18 +120,33 @@ std::optional<SweptLockFit> fit_log_only(const SweepLog& s, std::span<const Bloc
   // Far blocks of ~20 T hold >= 10 reset periods down to 1.3 half-widths from a bipolar band.
   const double period = (s.time_s.back() - s.time_s.front()) / static_cast<double>(s.time_s.size() - 1);
   const auto far_block = static_cast<std::size_t>(std::max(1.0, std::round(20.0 * guess.time_constant_s / period)));
-  std::optional<SweptLockFit> fit;
+  std::vector<SweepStart> starts;
   for (int resets = 3; resets >= 1; --resets) {
     const SweepStart start = find_sweep_start(s.output_rad_per_s, blocks[zone.first_block].first, guess.span_rad_per_s, sign,
                                               resets);
     if (start.first_sample + 10 > end) continue;
+    starts.push_back(start);
+    if (!start.after_reset) break;
+  }
+  // The progress line counts the stages of all the starts' fits as one.
+  int stages = 0;
+  for (const SweepStart& start : starts) stages += swept_lock_fit_stages(start.first_sample, end);
+  int done = 0;
+  SweptLockFitObserver stage_observer;
+  if (observer) {
+    stage_observer = [&](int stage, int, int iterations) {
+      observer({"the swept model", "stage", done + stage, stages, iterations});
+    };
+  }
+  std::optional<SweptLockFit> fit;
+  for (const SweepStart& start : starts) {
     SweptLockFit f = fit_swept_lock(s.time_s, s.applied_rad_per_s, s.output_rad_per_s, arch, guess, start, end,
-                                    far_block);
+                                    far_block, stage_observer);
+    done += swept_lock_fit_stages(start.first_sample, end);
     // A converged fit beats one that is not (whose residual, over a shorter window, is no comparison).
     const bool better = !fit || (f.converged && !fit->converged) ||
                         (f.converged == fit->converged && f.residual_rms_rad_per_s < fit->residual_rms_rad_per_s);
     if (!f.failed && better) fit = f;
-    if (!start.after_reset) break;
   }
   return fit;
 }
@@ -237,7 +252,8 @@ std::optional<ZeroOutputResult> zero_output_result(const SweepRecord& record, do
 
 }  // namespace
 
-AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro) {
+AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro,
+                          const FitObserver& observer) {
   check_log(log, options);
   AnalyzeResult r;
   r.log = log.source;
@@ -252,9 +268,9 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
 
   // The gyro-model analysis first: when it fits, the slower log-only fit is not needed.
   const SweepRecord record = record_of(log);
-  if (gyro) r.gyro_model = gyro_model_analysis(*gyro, log, record);
+  if (gyro) r.gyro_model = gyro_model_analysis(*gyro, log, record, observer);
   std::optional<SweptLockFit> fit;
-  if (zone && !r.gyro_model) fit = fit_log_only(log, r.blocks, *zone, r.ramp_reset, r.block_size);
+  if (zone && !r.gyro_model) fit = fit_log_only(log, r.blocks, *zone, r.ramp_reset, r.block_size, observer);
   if (r.gyro_model) {
     fill_from_model(r, *r.gyro_model);
   } else if (fit) {

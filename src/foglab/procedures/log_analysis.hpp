@@ -29,6 +29,7 @@
 #include "foglab/analysis/swept_lock_fit.hpp"
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/core/enum_names.hpp"
+#include "foglab/core/fit_progress.hpp"
 #include "foglab/core/result_field.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
 
@@ -181,8 +182,11 @@ struct AnalyzeResult {
 };
 
 // Throws InputError (naming log.source) for fewer than 30 samples, a constant applied rate, or blocks of
-// options.block_samples that leave fewer than 3 of them. gyro: optional (nullptr: the log alone).
-AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro);
+// options.block_samples that leave fewer than 3 of them. gyro: optional (nullptr: the log alone). observer (may be
+// empty) follows the fits: the gyro-model analysis's (analyze_sweep), then the log-only fit's stages over all its
+// starts as one count ("the swept model", stage i of n).
+AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro,
+                          const FitObserver& observer = {});
 
 // The log-only fit's model per sample (rad/s), NaN outside its window; empty without a log-only fit.
 std::vector<double> log_fit_model_curve(const SweepLog& log, const AnalyzeResult& result);

@@ -47,7 +47,8 @@ bool scaled_inverse(const Eigen::Matrix<double, N, N>& a, Eigen::Matrix<double, 
 }  // namespace
 
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial,
-                         FitWindow w, double noise_rad_per_s, int max_iterations) {
+                         FitWindow w, double noise_rad_per_s, int max_iterations,
+                         const std::function<void(int iterations)>& on_iteration) {
   w.last = std::min(w.last, rec.size());
   SweptFit fit;
   fit.window = w;
@@ -80,8 +81,10 @@ SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, Sw
   const double c_huber = 2.5 * std::max(noise_rad_per_s, 1e-15);
   double cost = huber_cost(data - model_out, c_huber);
   double lambda = 1e-3;
+  if (on_iteration) on_iteration(0);
   Eigen::MatrixXd jac = jacobian(x, model_out);
   for (fit.iterations = 0; fit.iterations < max_iterations; ++fit.iterations) {
+    if (on_iteration && fit.iterations > 0) on_iteration(fit.iterations);
     const Eigen::VectorXd res = data - model_out;
     const Eigen::VectorXd wt = huber_weights(res, c_huber);
     const Eigen::Matrix3d jtj = jac.transpose() * wt.asDiagonal() * jac;

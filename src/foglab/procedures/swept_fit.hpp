@@ -16,6 +16,8 @@
 // time constant, and with noise the exit from lock comes at a random time.
 #pragma once
 
+#include <functional>
+
 #include "foglab/procedures/swept_loop_model.hpp"
 
 namespace foglab {
@@ -39,8 +41,10 @@ struct SweptFit {
   bool degenerate = false;
 };
 
-// noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it).
+// noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it). on_iteration (may be empty) is
+// called with the iterations done, 0 before the first (a progress line's; the fit does not depend on it).
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& record, SweptModelParams initial,
-                         FitWindow window, double noise_rad_per_s, int max_iterations = 100);
+                         FitWindow window, double noise_rad_per_s, int max_iterations = 100,
+                         const std::function<void(int iterations)>& on_iteration = {});
 
 }  // namespace foglab
