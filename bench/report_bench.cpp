@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "foglab/report/envelope_decimator.hpp"
+#include "foglab/analysis/envelope_decimator.hpp"
 #include "foglab/report/report_page.hpp"
 
 namespace {

@@ -15,7 +15,7 @@ foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
                  io/npy_log_reader.cpp io/array_log_reader.cpp io/timestamp_check.cpp io/progress.cpp io/json_check.cpp
                  DEPS foglab::core fmt::fmt nlohmann_json::nlohmann_json)
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/allan_analysis.cpp analysis/noise_terms.cpp analysis/block_average.cpp
-                 analysis/integrated_angle.cpp
+                 analysis/integrated_angle.cpp analysis/envelope_decimator.cpp
                  analysis/zero_output_interval.cpp analysis/swept_lock_fit.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
 foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/ramp_density.cpp procedures/swept_fit.cpp
@@ -53,7 +53,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
                            -P ${PROJECT_SOURCE_DIR}/cmake/FoglabEmbed.cmake
                    DEPENDS ${report_inputs} ${PROJECT_SOURCE_DIR}/cmake/FoglabEmbed.cmake
                    COMMENT "Embedding the report assets (uPlot, report_page.js/.css)" VERBATIM)
-foglab_add_layer(report SOURCES report/envelope_decimator.cpp report/report_page.cpp report/sweep_charts.cpp
+foglab_add_layer(report SOURCES report/report_page.cpp report/sweep_charts.cpp report/adaptive_search_charts.cpp
                  report/simulate_charts.cpp report/analysis_charts.cpp report/command_reports.cpp report/report_summary.cpp report/result_tables.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
                  DEPS foglab::procedures foglab::analysis foglab::io nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(foglab_report PRIVATE FOGLAB_VERSION="${PROJECT_VERSION}")

@@ -3,6 +3,7 @@
 // S <= 0.02 h k / tau and the default +-2.5 h span takes 250 tau/k).
 #include "foglab/procedures/adaptive_edge_search.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -19,6 +20,45 @@
 namespace foglab {
 namespace {
 
+// What the report draws: the dwells tile the search's gyro time; the output trace covers it in at most
+// kAdaptiveTracePoints buckets of a power of two of its output samples; each edge's bracket after every probe holds
+// the closed-form edge (a reset is outside the band, a held level inside, up to the 1 % a dwell resolves) and only
+// narrows, ending at the reported bracket.
+void expect_report_record(const AdaptiveSearchResult& r, double lower, double upper, double half, double period_s) {
+  ASSERT_FALSE(r.dwells.empty());
+  EXPECT_EQ(r.dwells.front().start_s, 0.0);
+  for (std::size_t i = 0; i + 1 < r.dwells.size(); ++i) {
+    EXPECT_NEAR(r.dwells[i].start_s + r.dwells[i].duration_s, r.dwells[i + 1].start_s, 1e-9 * r.gyro_time_s) << i;
+  }
+  EXPECT_NEAR(r.dwells.back().start_s + r.dwells.back().duration_s, r.gyro_time_s, 1e-9 * r.gyro_time_s);
+  const DecimatedSeries& t = r.output_trace;
+  const auto outputs = static_cast<std::size_t>(std::llround(r.gyro_time_s / period_s));
+  ASSERT_GT(t.size(), 0u);
+  EXPECT_LE(t.size(), kAdaptiveTracePoints);
+  EXPECT_EQ(t.bucket & (t.bucket - 1), 0u);  // a power of two
+  EXPECT_EQ(t.size(), (outputs + t.bucket - 1) / t.bucket);
+  EXPECT_LT(t.x.front(), static_cast<double>(t.bucket) * period_s);
+  EXPECT_GT(t.x.back(), r.gyro_time_s - static_cast<double>(t.bucket) * period_s);
+  for (const int edge : {+1, -1}) {
+    const double closed_form = edge > 0 ? upper : lower;
+    double width = 1e300;
+    const EdgeBracket* last = nullptr;
+    for (const EdgeBracket& b : r.brackets) {
+      if (b.edge != edge) continue;
+      EXPECT_LE(edge * (b.inside_rad_per_s - closed_form), 0.01 * half) << b.time_s;
+      EXPECT_GE(edge * (b.outside_rad_per_s - closed_form), -0.01 * half) << b.time_s;
+      const double w = edge * (b.outside_rad_per_s - b.inside_rad_per_s);
+      EXPECT_LE(w, width) << b.time_s;
+      width = w;
+      last = &b;
+    }
+    ASSERT_NE(last, nullptr);
+    const auto& reported = edge > 0 ? r.upper_bracket_rad_per_s : r.lower_bracket_rad_per_s;
+    EXPECT_EQ(std::min(last->inside_rad_per_s, last->outside_rad_per_s), reported[0]);
+    EXPECT_EQ(std::max(last->inside_rad_per_s, last->outside_rad_per_s), reported[1]);
+  }
+}
+
 void expect_found(const GyroConfig& c) {
   const auto band = lock_interval_rate_rad_per_s(c);
   ASSERT_TRUE(band.has_value());
@@ -34,6 +74,7 @@ void expect_found(const GyroConfig& c) {
   EXPECT_GE(r.upper_bracket_rad_per_s[1], band->upper_rad);
   EXPECT_GE(r.lower_bracket_rad_per_s[1], band->lower_rad - 0.01 * half);
   EXPECT_LE(r.lower_bracket_rad_per_s[0], band->lower_rad);
+  expect_report_record(r, band->lower_rad, band->upper_rad, half, derive(c).output_period_s);
 }
 
 TEST(AdaptiveEdgeSearch, FindsEachArchitecturesEdges) {

@@ -9,7 +9,9 @@
 //  - the summary card at the top (issue 15): every number it shows is the --json value at its path, rounded (within
 //    half a unit of its last digit shown); no number printed outside the folded table of every number has more than
 //    6 significant digits; each legend entry is a name alone (no "--" of a value without a cursor) and no envelope
-//    edge (min/max, lower/upper) is listed.
+//    edge (min/max, lower/upper) is listed;
+//  - for the adaptive search, its charts: the output trace in the output's colour, the dwells' levels, the locked
+//    and reset dwells in the legend, and the edges +- sd in the legend as --json's.
 // A screenshot of the page is left in WORK/CASE.png, and its print to PDF in WORK/CASE.pdf.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
@@ -101,7 +103,7 @@ try {
     const hex = (c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16));
     const charts = window.foglabReport.charts.map((c) => {
       const canvas = document.querySelector('#chart-' + CSS.escape(c.id) + ' canvas');
-      if (!canvas) return { id: c.id, pixels: [] };
+      if (!canvas) return { id: c.id, pixels: [], colors: c.colors };
       const img = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
       const pixels = c.colors.map((color) => {
         const [r, g, b] = hex(color);
@@ -112,7 +114,7 @@ try {
         }
         return n;
       });
-      return { id: c.id, pixels };
+      return { id: c.id, pixels, colors: c.colors };
     });
     const keyed = {};
     for (const e of document.querySelectorAll('[data-key]')) keyed[e.getAttribute('data-key')] = e.textContent;
@@ -189,6 +191,37 @@ for (const n of shown.text.match(/\d+(?:\.\d+)?(?:e[-+]?\d+)?/gi) || []) {
 for (const entry of shown.legends) {
   check(!entry.includes('--'), `legend entry '${entry}' shows '--'`);
   check(!/\((min|max|lower|upper)\)/.test(entry), `legend lists the envelope edge '${entry}'`);
+}
+
+// The adaptive search (report/adaptive_search_charts.hpp): the output trace in the output's colour of every chart
+// (docs/reports.md: output blue), the levels, the locked and reset dwells named in the legend, and the edges' legend
+// entries carrying --json's edges, each +- the sd of its bracket (width / sqrt 12).
+if (caseName === 'deadband-adaptive') {
+  const ids = shown.charts.map((c) => c.id);
+  check(ids.includes('search') && ids.includes('brackets'), `adaptive charts: ${ids.join(', ')}`);
+  const search = shown.data.charts.find((c) => c.id === 'search');
+  const drawn = shown.charts.find((c) => c.id === 'search');
+  if (search && drawn) {
+    const labels = search.series.map((x) => x.label);
+    const out = labels.indexOf('gyro output');
+    check(out >= 0 && drawn.colors[out] === '#3b7dd8', `search chart: output ${out}, colours ${drawn.colors}`);
+    check(labels.some((l) => /level/.test(l)), `search chart: no level series in ${labels}`);
+    const levels = new Set(search.series.find((x) => /level/.test(x.label)).y);
+    for (const d of result.dwells) check(levels.has(d.input_deg_per_h), `dwell level ${d.input_deg_per_h} not drawn`);
+  }
+  check(shown.legends.some((e) => /locked/.test(e)) && shown.legends.some((e) => /reset/.test(e)),
+        `legend names no locked or reset dwells: ${shown.legends.join(' | ')}`);
+  for (const name of ['upper', 'lower']) {
+    const entry = shown.legends.find((e) => e.startsWith(name + ' edge ') && e.includes('\u00b1'));
+    const m = entry && /edge (-?\d+\.\d+) \u00b1 (\d+\.\d+) deg\/h/.exec(entry);
+    if (!m) { failures.push(`no legend entry of the ${name} edge +- sd: ${shown.legends.join(' | ')}`); continue; }
+    const step = 10 ** -m[2].split('.')[1].length;
+    const bracket = result[name + '_bracket_deg_per_h'];
+    const sd = Math.abs(bracket[1] - bracket[0]) / Math.sqrt(12);
+    check(Math.abs(Number(m[1]) - result[name + '_deg_per_h']) <= 0.5 * step * (1 + 1e-9),
+          `legend ${entry}: not --json's ${result[name + '_deg_per_h']}`);
+    check(Math.abs(Number(m[2]) - sd) <= 0.5 * step * (1 + 1e-9), `legend ${entry}: sd not ${sd}`);
+  }
 }
 
 if (failures.length) {

@@ -66,7 +66,7 @@ class Search {
   // Holds the input at `input` for up to `duration` s; stops early at a reset when `stop_at_reset`.
   Dwell dwell(double input, double duration, bool stop_at_reset, const char* purpose) {
     *level_ = input - offset_;
-    Dwell d{input, 0.0, false, 0.0, purpose};
+    Dwell d{input, engine_.time_s(), 0.0, false, 0.0, purpose};
     const double period = engine_.derived().output_period_s;
     const auto n = std::max<std::int64_t>(1, std::llround(duration / period));
     tail_count_ = 0;
@@ -77,7 +77,7 @@ class Search {
       // Progress every 256 outputs against the plan's estimate, stretched once the search runs past it.
       if (progress_ && (i & 255) == 0) progress_(engine_.time_s(), std::max(expected_s_, 1.25 * engine_.time_s()));
       const double previous = last_.rate_rad_per_s;
-      last_ = engine_.next_output();
+      last_ = next_output();
       tail_[tail_count_++ % kTail] = last_.rate_rad_per_s;
       if (i > 0) {
         diff2_sum_ += (last_.rate_rad_per_s - previous) * (last_.rate_rad_per_s - previous);
@@ -93,6 +93,13 @@ class Search {
     result.dwells.push_back(d);
     return d;
   }
+  // The engine's next output sample, into the decimated trace of the report.
+  OutputSample next_output() {
+    const OutputSample o = engine_.next_output();
+    trace_.add(o.time_s, o.rate_rad_per_s);
+    return o;
+  }
+  DecimatedSeries finish_trace() { return trace_.finish(); }
   const OutputSample& last() const { return last_; }
   // Mean output over the last (up to) 16 samples of the last dwell.
   double tail_mean() const {
@@ -120,7 +127,7 @@ class Search {
     while (t < limit) {
       double sum = 0.0;
       for (int i = 0; i < kChunk; ++i) {
-        last_ = engine_.next_output();
+        last_ = next_output();
         sum += last_.rate_rad_per_s;
         if (last_.resets > 0) {
           reset = true;
@@ -167,11 +174,12 @@ class Search {
       set_level(center + sign * a);
       std::vector<double> y(m);
       for (std::size_t i = 0; i < m; ++i) {
-        last_ = engine_.next_output();
+        last_ = next_output();
         y[i] = last_.rate_rad_per_s;
         if (last_.resets > 0) reset = true;
       }
-      result.dwells.push_back({center + sign * a, static_cast<double>(m) * period, reset, 0.0, "time constant"});
+      const double length_s = static_cast<double>(m) * period;
+      result.dwells.push_back({center + sign * a, engine_.time_s() - length_s, length_s, reset, 0.0, "time constant"});
       if (reset) return {};
       // The first half starts from the centre (a step of a, not 2 a): only the later halves count.
       if (h > 0) {
@@ -214,6 +222,7 @@ class Search {
   int tail_count_ = 0;
   double diff2_sum_ = 0.0;
   double diff_count_ = 0.0;
+  EnvelopeDecimator trace_ = EnvelopeDecimator::growing(kAdaptiveTracePoints);
 };
 
 // The loop's time constant (after the dwell at the centre that starts the search): step a fifth of the range (up
@@ -230,7 +239,7 @@ std::pair<double, double> measure_time_constant(Search<Engine>& s, double center
     bool reset = false;
     const double t0 = s.time_s();
     const double t = s.decay_time(step, limit, reset, chunk);
-    s.result.dwells.push_back({center + step, s.time_s() - t0, reset, reset ? s.time_s() - t0 : 0.0, "time constant"});
+    s.result.dwells.push_back({center + step, t0, s.time_s() - t0, reset, reset ? s.time_s() - t0 : 0.0, "time constant"});
     if (t < 0.0) {  // faster than the chunks: again from the centre, sample by sample
       chunk = 1;
       s.dwell(center, 50.0 * s.output_period_s(), false, "back to the centre");
@@ -366,9 +375,12 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
     double inner = u * (level - center) > 0.0 ? level : center;  // the farthest level along u known inside
     double outer = out_end;
     double estimate = outer;
+    const auto note = [&] { s.result.brackets.push_back({s.time_s(), u, inner, outer}); };
+    note();
     if (!probe(outer, inner, "probe", estimate)) {
       throw InputError("adaptive search: the band reaches past the search range; widen --from/--to");
     }
+    note();
     auto done = [&] { return u * (outer - inner) <= 0.04 * u * (inner - center); };
     for (int round = 0; round < 12 && !done(); ++round) {
       // Just inside the estimate: if it holds, the loop locks next to the edge and the next probe is short.
@@ -376,9 +388,11 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
       if (u * (m_in - inner) > 0.0 && u * (outer - m_in) > 0.0) {
         if (probe(m_in, inner, "probe inside", estimate)) {
           outer = m_in;
+          note();
           continue;
         }
         inner = m_in;
+        note();
         if (done()) break;
       }
       // 3.5 % beyond the level known inside (less than the 4 % bracket, so a reset there ends the search).
@@ -389,6 +403,7 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
         inner = m_out;
         estimate = center + 1.03 * (inner - center);
       }
+      note();
     }
     return std::array<double, 3>{0.5 * (inner + outer), inner, outer};
   };
@@ -396,6 +411,7 @@ AdaptiveSearchResult search_edges(const GyroConfig& c, const DeadbandOptions& o)
   const auto lower = search_edge(-1, lo_end);
   s.set_level(center);
   AdaptiveSearchResult r = s.result;
+  r.output_trace = s.finish_trace();
   r.upper_rad_per_s = upper[0];
   r.upper_bracket_rad_per_s[0] = upper[1];
   r.upper_bracket_rad_per_s[1] = upper[2];

@@ -11,12 +11,17 @@
 // `in` for 2.5 T so the ramp is locked again before the next dwell. T itself is measured first: a step from the
 // centre to a level inside makes the output jump and decay as exp(-t / T).
 // The search sees only what the gyro's firmware sees: the output rate and the reset count of each output sample.
+// For the report (not in the JSON): the output trace over gyro time, decimated as it runs (min/max envelopes in at
+// most kAdaptiveTracePoints buckets, analysis/envelope_decimator.hpp growing: memory bounded whatever the search's length),
+// and each edge's bracket after every probe.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string_view>
 #include <vector>
 
+#include "foglab/analysis/envelope_decimator.hpp"
 #include "foglab/core/result_field.hpp"
 
 #include "foglab/config/gyro_config.hpp"
@@ -26,6 +31,7 @@ namespace foglab {
 
 struct Dwell {
   double input_rad_per_s = 0.0;  // the level (true + injected)
+  double start_s = 0.0;          // gyro time at its start (not in the JSON: the report's staircase)
   double duration_s = 0.0;
   bool reset = false;
   double reset_after_s = 0.0;
@@ -41,6 +47,17 @@ struct Dwell {
   }
 };
 
+// One edge's bracket after a probe: the level known inside the band and the one known outside (input rates).
+struct EdgeBracket {
+  double time_s = 0.0;  // gyro time when the probe (and its read after a reset) ended
+  int edge = 1;         // +1 the upper edge, -1 the lower
+  double inside_rad_per_s = 0.0;
+  double outside_rad_per_s = 0.0;
+};
+
+// Buckets of the search's output trace at most.
+inline constexpr std::size_t kAdaptiveTracePoints = 4000;
+
 struct AdaptiveSearchResult {
   double lower_rad_per_s = 0.0;
   double upper_rad_per_s = 0.0;
@@ -54,6 +71,9 @@ struct AdaptiveSearchResult {
   double linear_sweep_gyro_time_s = 0.0;
   EngineKind engine = EngineKind::kPhase;
   std::vector<Dwell> dwells;
+  // Not in the JSON: what the report draws.
+  DecimatedSeries output_trace;       // x: gyro time (s), y: output rate (rad/s)
+  std::vector<EdgeBracket> brackets;  // in the order of the probes
 
   template <class V>
   void visit(V& v) const {

@@ -7,6 +7,7 @@
 #include "foglab/core/enum_names.hpp"
 #include "foglab/io/result_json.hpp"
 #include "foglab/procedures/gyro_info.hpp"
+#include "foglab/report/adaptive_search_charts.hpp"
 #include "foglab/report/analysis_charts.hpp"
 #include "foglab/report/sweep_charts.hpp"
 
@@ -38,7 +39,7 @@ void write_adaptive_search_report(const std::string& path, const GyroConfig& con
                                   const nlohmann::ordered_json& j) {
   if (path.empty()) return;
   write_command_report(path, "deadband", deadband_strategy_title(config, "adaptive"), report_config_json(config), j,
-                       {adaptive_dwell_chart(r)});
+                       adaptive_search_charts(r));
 }
 
 void write_firmware_selftest_report(const std::string& path, const GyroConfig& config,

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foglab/report/envelope_decimator.hpp"
+#include "foglab/analysis/envelope_decimator.hpp"
 
 namespace foglab {
 

@@ -4,8 +4,9 @@
 (function () {
   'use strict';
   // Mid-tone colours that read on a white page and on a dark one. One colour per quantity across every chart
-  // (QUANTITY, matched on the series' label): the output is always blue, the input orange, a fit green, the ramp
-  // purple; a series matching none takes the next free colour of PALETTE.
+  // (QUANTITY, matched on the series' label, first match): the output is always blue, the input orange, a fit green,
+  // the ramp purple; the adaptive search's edges pink, its locked dwells teal and its resets amber; a series matching
+  // none takes the next free colour of PALETTE.
   const PALETTE = ['#3b7dd8', '#e0662e', '#2f9e44', '#9c5fd4', '#c99a06', '#1aa3a6', '#d6336c', '#868e96'];
   const QUANTITY = [
     [/fit|model/i, '#2f9e44'],
@@ -14,6 +15,9 @@
     [/applied|input|injected|level/i, '#e0662e'],
     [/ramp/i, '#9c5fd4'],
     [/random walk|quantization|bias instability|rate ramp/i, null],
+    [/\bedge\b/i, '#d6336c'],
+    [/locked/i, '#1aa3a6'],
+    [/reset/i, '#c99a06'],
   ];
   const SHADE = 'rgba(255, 170, 0, 0.22)';
   const MAX_INLINE_ARRAY = 64;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "foglab/loop/output_period.hpp"
-#include "foglab/report/envelope_decimator.hpp"
+#include "foglab/analysis/envelope_decimator.hpp"
 #include "foglab/report/report_page.hpp"
 
 namespace foglab {

@@ -134,39 +134,4 @@ std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult&
   return charts;
 }
 
-Chart adaptive_dwell_chart(const AdaptiveSearchResult& a) {
-  Chart c = make_chart("dwells", "Dwell levels of the adaptive edge search", "gyro time (s)", "input rate (deg/h)");
-  // Each dwell as a step from its start to its end; its outcome marked at its end (a reset ends a probe early).
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> level, locked, reset;
-  double t = 0.0;
-  for (const Dwell& d : a.dwells) {
-    const double in = rad_per_s_to_deg_per_h(d.input_rad_per_s);
-    for (double x : {t, t + d.duration_s}) {
-      c.x.push_back(x);
-      level.push_back(in);
-    }
-    locked.insert(locked.end(), {nan, d.reset ? nan : in});
-    reset.insert(reset.end(), {nan, d.reset ? in : nan});
-    t += d.duration_s;
-  }
-  c.add("injected level", level, "line");
-  c.add("locked (no reset)", locked, "points");
-  c.add("reset: outside the band", reset, "points");
-  // Each edge as its estimate inside the band of its bracket (the last level known inside and the first outside).
-  const auto edge = [&](const char* name, double estimate, const std::array<double, 2>& bracket) {
-    ChartSeries& e = c.add(fmt::format("{} edge {:.4g} deg/h", name, rad_per_s_to_deg_per_h(estimate)),
-                           std::vector<double>(c.x.size(), rad_per_s_to_deg_per_h(estimate)), "dashed");
-    e.min.assign(c.x.size(), rad_per_s_to_deg_per_h(std::min(bracket[0], bracket[1])));
-    e.max.assign(c.x.size(), rad_per_s_to_deg_per_h(std::max(bracket[0], bracket[1])));
-    e.min_label = "bracket, low";
-    e.max_label = "bracket, high";
-  };
-  edge("upper", a.upper_rad_per_s, a.upper_bracket_rad_per_s);
-  edge("lower", a.lower_rad_per_s, a.lower_bracket_rad_per_s);
-  c.caption = "Each dwell holds the input at one level; its end is marked locked, or reset (the level lies outside "
-              "the band). The dashed lines are the edges found, each inside the shaded band of its bracket.";
-  return c;
-}
-
 }  // namespace foglab

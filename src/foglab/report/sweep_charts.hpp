@@ -13,7 +13,6 @@
 
 #include "foglab/analysis/block_average.hpp"
 #include "foglab/config/gyro_config.hpp"
-#include "foglab/procedures/adaptive_edge_search.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
 #include "foglab/procedures/log_analysis.hpp"
 #include "foglab/report/report_page.hpp"
@@ -31,9 +30,6 @@ struct LogSweep {
 };
 
 std::vector<Chart> log_sweep_charts(const LogSweep& sweep);
-
-// The adaptive search's dwells: the input level of each against the gyro time at its start.
-Chart adaptive_dwell_chart(const AdaptiveSearchResult& search);
 
 // gyro: the configuration the result was computed with (nullptr: none).
 std::vector<Chart> log_analysis_charts(const SweepLog& log, const AnalyzeResult& result, const GyroConfig* gyro);

@@ -1,7 +1,7 @@
-// The min/max-envelope decimation of report/envelope_decimator.hpp: at most max_points buckets of
+// The min/max-envelope decimation of analysis/envelope_decimator.hpp: at most max_points buckets of
 // b = ceil(n / max_points) consecutive samples, the envelope of each holding every one of its samples, the means
-// exact, the identity for b = 1, NaN skipped, and the streaming and span forms identical.
-#include "foglab/report/envelope_decimator.hpp"
+// exact, the identity for b = 1, NaN skipped, and the streaming and span forms identical; the growing form.
+#include "foglab/analysis/envelope_decimator.hpp"
 
 #include <cmath>
 #include <limits>
@@ -111,6 +111,50 @@ TEST(EnvelopeDecimator, StreamingEqualsSpanAndNanIsSkipped) {
   EXPECT_EQ(a.x, (std::vector<double>{1.0, 4.0, 6.5}));
   const DecimatedSeries gap = decimate_envelope(std::vector<double>{0, 1}, std::vector<double>{nan, nan}, 1);
   EXPECT_TRUE(std::isnan(gap.y[0]) && std::isnan(gap.min[0]) && std::isnan(gap.max[0]));
+}
+
+// Growing (the total unknown): b the smallest power of two with at most C = max_points (rounded down to even)
+// complete buckets, bucket j holding samples [j b, (j + 1) b): its min and max are those samples' (to the bit), its
+// means theirs to rounding (pairwise means of means), every sample inside its envelope, at most max_points buckets.
+TEST(EnvelopeDecimator, GrowingKeepsPowerOfTwoBucketsOfTheirSamples) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const std::size_t n : {1u, 3u, 8u, 4000u, 4001u, 123457u}) {
+    for (const std::size_t max_points : {2u, 7u, 4000u}) {
+      Trace t = spiky_trace(n, static_cast<unsigned>(n + 31 * max_points));
+      for (std::size_t i = 5; i < n; i += 101) t.y[i] = nan;  // NaNs left out, as in the fixed mode
+      EnvelopeDecimator g = EnvelopeDecimator::growing(max_points);
+      for (std::size_t i = 0; i < n; ++i) g.add(t.x[i], t.y[i]);
+      const DecimatedSeries d = g.finish();
+      const std::size_t c = max_points - max_points % 2;
+      std::size_t b = 1;
+      while (n / b >= c) b *= 2;  // merged whenever the complete buckets reached C
+      ASSERT_EQ(d.bucket, b) << n << " " << max_points;
+      ASSERT_LE(d.size(), max_points);
+      ASSERT_EQ(d.size(), (n + b - 1) / b);
+      for (std::size_t j = 0; j < d.size(); ++j) {
+        const std::size_t first = j * b;
+        const std::size_t last = std::min(n, first + b);
+        double lo = 1e300, hi = -1e300, sum = 0.0, sum_x = 0.0, finite = 0.0;
+        for (std::size_t i = first; i < last; ++i) {
+          sum_x += t.x[i];
+          if (std::isnan(t.y[i])) continue;
+          lo = std::min(lo, t.y[i]);
+          hi = std::max(hi, t.y[i]);
+          sum += t.y[i];
+          finite += 1.0;
+        }
+        if (finite == 0.0) {  // a bucket of one NaN: a gap
+          ASSERT_TRUE(std::isnan(d.y[j]) && std::isnan(d.min[j]) && std::isnan(d.max[j]));
+          continue;
+        }
+        ASSERT_EQ(d.min[j], lo);
+        ASSERT_EQ(d.max[j], hi);
+        ASSERT_NEAR(d.y[j], sum / finite, 1e-12 * (1.0 + std::abs(hi) + std::abs(lo)));
+        ASSERT_NEAR(d.x[j], sum_x / static_cast<double>(last - first), 1e-12 * (1.0 + std::abs(t.x[last - 1])));
+      }
+    }
+  }
+  EXPECT_THROW((void)EnvelopeDecimator::growing(1), std::exception);
 }
 
 }  // namespace
