@@ -11,7 +11,7 @@
 //    6 significant digits; each legend entry is a name alone (no "--" of a value without a cursor) and no envelope
 //    edge (min/max, lower/upper) is listed;
 //  - for the adaptive search, its charts: the output trace in the output's colour, the dwells' levels, the locked
-//    and reset dwells in the legend, and the edges +- sd in the legend as --json's.
+//    and reset dwells in the legend, and the edges +- sd in the legend as --json's, rounded.
 // A screenshot of the page is left in WORK/CASE.png, and its print to PDF in WORK/CASE.pdf.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
@@ -195,7 +195,7 @@ for (const entry of shown.legends) {
 
 // The adaptive search (report/adaptive_search_charts.hpp): the output trace in the output's colour of every chart
 // (docs/reports.md: output blue), the levels, the locked and reset dwells named in the legend, and the edges' legend
-// entries carrying --json's edges, each +- the sd of its bracket (width / sqrt 12).
+// entries carrying --json's edges, each +- its sd, rounded.
 if (caseName === 'deadband-adaptive') {
   const ids = shown.charts.map((c) => c.id);
   check(ids.includes('search') && ids.includes('brackets'), `adaptive charts: ${ids.join(', ')}`);
@@ -216,8 +216,7 @@ if (caseName === 'deadband-adaptive') {
     const m = entry && /edge (-?\d+\.\d+) \u00b1 (\d+\.\d+) deg\/h/.exec(entry);
     if (!m) { failures.push(`no legend entry of the ${name} edge +- sd: ${shown.legends.join(' | ')}`); continue; }
     const step = 10 ** -m[2].split('.')[1].length;
-    const bracket = result[name + '_bracket_deg_per_h'];
-    const sd = Math.abs(bracket[1] - bracket[0]) / Math.sqrt(12);
+    const sd = result[name + '_sd_deg_per_h'];
     check(Math.abs(Number(m[1]) - result[name + '_deg_per_h']) <= 0.5 * step * (1 + 1e-9),
           `legend ${entry}: not --json's ${result[name + '_deg_per_h']}`);
     check(Math.abs(Number(m[2]) - sd) <= 0.5 * step * (1 + 1e-9), `legend ${entry}: sd not ${sd}`);

@@ -159,8 +159,9 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
   if (r.source == BandSource::kFit) {
     // One crossing of each edge: its scatter moves the half width and the centre by scatter / sqrt 2 each.
     r.half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, block, scatter / std::sqrt(2.0));
-    r.center_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, block, scatter / std::sqrt(2.0));
-    r.lower_sd_rad_per_s = r.upper_sd_rad_per_s = std::hypot(r.half_width_sd_rad_per_s, r.center_sd_rad_per_s);
+    r.center_sd_rad_per_s = std::hypot(r.fit_center_sd_rad_per_s, block, scatter / std::sqrt(2.0));
+    r.lower_sd_rad_per_s = std::hypot(r.fit_lower_sd_rad_per_s, block, scatter);
+    r.upper_sd_rad_per_s = std::hypot(r.fit_upper_sd_rad_per_s, block, scatter);
   } else if (r.source == BandSource::kZeroOutput) {
     const double lag = k_eff > 0.0 ? s_abs * d.tau_s / k_eff : 0.0;
     const double entry = std::cbrt(lag * lag * half);
@@ -194,10 +195,22 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
     r.fit_ok = r.fit_lower_rad_per_s >= *mn && r.fit_upper_rad_per_s <= *mx;
   }
   if (r.fit_ok) {
+    // Each edge is e0(s) - b: var = a^2 var(s) + var(b) - 2 a cov(s, b), a its slope in s (a difference over one sd).
     double lo_p = 0.0;
     double hi_p = 0.0;
     model.lock_interval({r.fit.params.scale + r.fit.scale_sd, r.fit.params.bias_rad_per_s}, lo_p, hi_p);
-    r.fit_half_width_sd_rad_per_s = std::abs(0.5 * (hi_p - lo_p) - 0.5 * (r.fit_upper_rad_per_s - r.fit_lower_rad_per_s));
+    const double sd_s = r.fit.scale_sd;
+    const auto propagated = [&](double shift) {  // shift: the quantity's change over one sd of s
+      const double a = sd_s > 0.0 ? shift / sd_s : 0.0;
+      return std::sqrt(std::max(0.0, shift * shift + r.fit.bias_sd_rad_per_s * r.fit.bias_sd_rad_per_s -
+                                         2.0 * a * r.fit.scale_bias_cov_rad_per_s));
+    };
+    const double d_lo = lo_p - r.fit_lower_rad_per_s;
+    const double d_hi = hi_p - r.fit_upper_rad_per_s;
+    r.fit_half_width_sd_rad_per_s = 0.5 * std::abs(d_hi - d_lo);
+    r.fit_lower_sd_rad_per_s = propagated(d_lo);
+    r.fit_upper_sd_rad_per_s = propagated(d_hi);
+    r.fit_center_sd_rad_per_s = propagated(0.5 * (d_lo + d_hi));
     if (r.fit_model == FitModel::kNoiseAware) {
       // The exit from lock (and, as a stand-in of the same physics, the entry) comes at a random time with the
       // standard deviation sigma_t of the density model's first-reset time; either moves the edge the fit reads by
@@ -210,9 +223,13 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
       r.exit_time_sd_s = sigma_t;
       r.fit_half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, timing);
       r.fit.bias_sd_rad_per_s = std::hypot(r.fit.bias_sd_rad_per_s, timing);
+      r.fit_center_sd_rad_per_s = std::hypot(r.fit_center_sd_rad_per_s, timing);
+      r.fit_lower_sd_rad_per_s = std::hypot(r.fit_lower_sd_rad_per_s, std::sqrt(2.0) * timing);
+      r.fit_upper_sd_rad_per_s = std::hypot(r.fit_upper_sd_rad_per_s, std::sqrt(2.0) * timing);
     }
     // An uncertainty that is not a number is no estimate: the model-free reading stands instead.
-    if (!std::isfinite(r.fit_half_width_sd_rad_per_s) || !std::isfinite(r.fit.bias_sd_rad_per_s)) {
+    if (!std::isfinite(r.fit_half_width_sd_rad_per_s) || !std::isfinite(r.fit.bias_sd_rad_per_s) ||
+        !std::isfinite(r.fit_center_sd_rad_per_s)) {
       r.fit_failure = "its uncertainty is not finite (a degenerate covariance)";
     }
   }
@@ -236,7 +253,8 @@ void judge_fit(DeadbandResult& r, const SweptLoopModel& model) {
   // What is written stays finite whatever the fit did (the JSON refuses NaN): a failed fit's numbers are its own.
   for (double* x : {&r.fit.scale_sd, &r.fit.bias_sd_rad_per_s, &r.fit_half_width_sd_rad_per_s, &r.fit.params.scale,
                     &r.fit.params.bias_rad_per_s, &r.fit_lower_rad_per_s, &r.fit_upper_rad_per_s,
-                    &r.fit.residual_rms_rad_per_s, &r.exit_time_sd_s, &r.fit.window.initial_ramp_rad}) {
+                    &r.fit.residual_rms_rad_per_s, &r.exit_time_sd_s, &r.fit.window.initial_ramp_rad,
+                    &r.fit_lower_sd_rad_per_s, &r.fit_upper_sd_rad_per_s, &r.fit_center_sd_rad_per_s}) {
     if (!std::isfinite(*x)) {
       *x = 0.0;
       if (r.fit_failure.empty()) r.fit_failure = "a fitted value is not finite";
@@ -325,7 +343,13 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   return o;
 }
 
-DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method,
+bool simulation_is_noise_free(const GyroConfig& c) {
+  const SuppressionMethod m = c.suppression.method;
+  return c.noise.arw_deg_per_sqrt_h == 0.0 && m != SuppressionMethod::kRandomWalkModulation &&
+         m != SuppressionMethod::kRandomDither;
+}
+
+DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMethod method, bool noise_free,
                              const FitObserver& observer) {
   const DerivedQuantities d = derive(c);
   FOGLAB_CHECK(record.input_rad_per_s.size() == record.size() && record.output_rad_per_s.size() == record.size() &&
@@ -354,7 +378,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
   // lock as a narrower band: it only starts the fit of the ramp density, which models them.
-  r.diffusion_rad2_per_s = ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
+  r.diffusion_rad2_per_s = noise_free ? 0.0 : ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
   const bool noisy = start.scale > 0.0 &&
                      model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
   const int passes = noisy ? 2 : 1;
@@ -508,7 +532,7 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
     rec = record_sweep(engine, duration, o);
     gyro_time_s = engine.time_s();
   }
-  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method, o.fit_progress);
+  DeadbandResult r = analyze_sweep(c, std::move(rec), o.method, simulation_is_noise_free(c), o.fit_progress);
   r.gyro_time_s = gyro_time_s;
   r.options = o;
   r.options.progress = nullptr;

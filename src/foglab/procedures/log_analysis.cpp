@@ -80,7 +80,7 @@ SweepRecord record_of(const SweepLog& s) {
 std::optional<DeadbandResult> gyro_model_analysis(const GyroConfig& config, const SweepLog& s,
                                                   const SweepRecord& record, const FitObserver& observer) {
   if (!has_phase_crosstalk(config.crosstalk) || s.size() < 64 || s.resets.size() != s.size()) return std::nullopt;
-  DeadbandResult r = analyze_sweep(config, record, DeadbandMethod::kInjected, observer);
+  DeadbandResult r = analyze_sweep(config, record, DeadbandMethod::kInjected, false, observer);
   if (!r.fit_ok) return std::nullopt;
   return r;
 }

@@ -93,9 +93,6 @@ struct BracketState {
   std::array<std::array<double, 2>, 2> edges{{{kNaN, kNaN}, {kNaN, kNaN}}};  // [0] upper, [1] lower
 };
 
-// The sd of an edge read at the middle of its bracket, the edge uniform within it: width / sqrt 12.
-double bracket_sd(const std::array<double, 2>& bracket) { return std::abs(bracket[1] - bracket[0]) / std::sqrt(12.0); }
-
 Chart bracket_chart(const AdaptiveSearchResult& a) {
   Chart c = make_chart("brackets", "Adaptive edge search: the brackets narrowing to the edges", "gyro time (s)",
                        "input rate (deg/h)");
@@ -146,15 +143,15 @@ Chart bracket_chart(const AdaptiveSearchResult& a) {
     s.min.assign(c.x.size(), dph(value - sd));
     s.max.assign(c.x.size(), dph(value + sd));
   };
-  edge("upper", a.upper_rad_per_s, bracket_sd(a.upper_bracket_rad_per_s));
-  edge("lower", a.lower_rad_per_s, bracket_sd(a.lower_bracket_rad_per_s));
+  edge("upper", a.upper_rad_per_s, a.upper_sd_rad_per_s);
+  edge("lower", a.lower_rad_per_s, a.lower_sd_rad_per_s);
   c.add("probe locked (no reset)", locked, "points");
   c.add("probe reset: outside the band", reset, "points");
   c.caption = "Each edge's bracket after every probe, from the level known inside the band to the one known outside "
               "(shaded about its middle): a probe that resets moves the outer end in, one that stays locked the inner "
               "end out, until the bracket is 4 % of the edge's distance from the centre. The dashed lines are the "
-              "reported edges, the brackets' middles, with +- sd shaded (sd = bracket / sqrt 12: the edge uniform "
-              "within it).";
+              "reported edges with +- sd shaded: the middle of the bracket widened inwards by a probe's resolution "
+              "(and, under noise, outwards by two edge scatters), sd its width / sqrt 12.";
   return c;
 }
 

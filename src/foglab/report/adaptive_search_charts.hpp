@@ -3,8 +3,8 @@
 //    level of each dwell as a staircase, and each dwell's end marked at its level: locked (no reset) or reset (the
 //    level lies outside the band);
 //  - "brackets": each edge's bracket after every probe, [level known inside, level known outside] shaded about its
-//    middle and held until the next probe, narrowing to the reported edge, drawn dashed with its +- sd band (sd =
-//    bracket / sqrt 12); the probes' ends marked as in the first chart.
+//    middle and held until the next probe, narrowing to the reported edge, drawn dashed with its +- sd band (the
+//    search's lower_sd/upper_sd, its value and sd in the legend); the probes' ends marked as in the first chart.
 // On a shared x the step functions are evaluated at every x (a gap would break their lines), with two points at each
 // step (the values before and after it); the output is interpolated linearly at the staircase's and markers' x.
 #pragma once
