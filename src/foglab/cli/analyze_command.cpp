@@ -1,5 +1,6 @@
 // `foglab analyze LOG [--time-col C --rate-col C --applied-col C --units U --profile FILE --ramp-reset R
-//                      --gyro GYRO.toml --block N]`: dead band, bias and scale factor from a recorded sweep.
+//                      --gyro GYRO.toml --block N --angle-col C --latitude DEG]`: dead band, bias, T = tau/k and
+// scale factor from a recorded sweep.
 // The output is paired with the applied rate (a column of the log, or a profile file of time and applied rate,
 // interpolated onto the log's times: procedures/rate_log.hpp read_sweep_log). The analysis is procedures/log_analysis.hpp's
 // analyze_log(); this file parses the options, reads the log, calls it and prints its result.
@@ -34,7 +35,12 @@ int run_analyze(const AnalyzeCliOptions& o) {
   std::optional<GyroConfig> gyro;
   if (!o.log.gyro.empty()) gyro = load_gyro_config(o.log.gyro);
   const SweepLog log = read_sweep_log(o.log);
-  const AnalyzeResult result = analyze_log(log, analyze_options_from(o.run), gyro ? &*gyro : nullptr);
+  // The fit of a noisy record takes seconds: its passes on the progress line.
+  const std::unique_ptr<Progress> progress = make_command_progress("analyze", 0.0, "samples", o.common, o.report);
+  FitObserver observer;
+  if (progress) observer = [&progress](const FitProgress& f) { progress->fit(f); };
+  const AnalyzeResult result = analyze_log(log, analyze_options_from(o.run), gyro ? &*gyro : nullptr, observer);
+  if (progress) progress->finish();
   const nlohmann::ordered_json j = to_json(result);
   write_analyze_report(o.report.path, log, result, gyro ? &*gyro : nullptr, j);
   if (o.common.json) {

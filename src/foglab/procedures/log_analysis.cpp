@@ -90,8 +90,9 @@ double plateau_time_constant(const ZeroOutputReading& z) {
 }
 
 // The procedures' analysis on the stand-in gyro of the log (log_gyro.hpp), its K_s fitted too.
-DeadbandResult stand_in_analysis(const SweepRecord& record, const GyroConfig& stand_in) {
-  return analyze_sweep(stand_in, record, DeadbandMethod::kInjected, /*noise_free=*/false, /*fit_ks_factor=*/true);
+DeadbandResult stand_in_analysis(const SweepRecord& record, const GyroConfig& stand_in, const FitObserver& observer) {
+  return analyze_sweep(stand_in, record, DeadbandMethod::kInjected, /*noise_free=*/false, observer,
+                       /*fit_ks_factor=*/true);
 }
 
 void fill_fit(AnalyzeResult& out, const DeadbandResult& m, double plateau_tc) {
@@ -163,7 +164,7 @@ struct BandPass {
   std::optional<ScaleFactorFit> eps;
 };
 
-BandPass band_pass(const SweepLog& log, RampReset arch) {
+BandPass band_pass(const SweepLog& log, RampReset arch, const FitObserver& observer) {
   BandPass p;
   p.record = record_of_log(log);
   p.raw = read_zero_output(p.record.record);
@@ -176,7 +177,7 @@ BandPass band_pass(const SweepLog& log, RampReset arch) {
   const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
   const double half0 = std::max(0.25 * raw_half, raw_half - 0.5 * std::abs(raw.sweep_rate_rad_per_s2) * tc0);
   p.stand_in = log_gyro(arch, half0, tc0);
-  p.analysis = stand_in_analysis(p.record.record, p.stand_in);
+  p.analysis = stand_in_analysis(p.record.record, p.stand_in, observer);
   const DeadbandResult& m = *p.analysis;
   const double tc = m.time_constant_s > 0.0 ? m.time_constant_s : tc0;
   const auto eps_at = [&](double half) {
@@ -200,7 +201,8 @@ SweepLog rescaled(const SweepLog& log, double eps) {
 
 }  // namespace
 
-AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro) {
+AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro,
+                          const FitObserver& observer) {
   check_log(log, options);
   AnalyzeResult r;
   r.log = log.source;
@@ -213,14 +215,14 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
   const DerivedQuantities* d = derived ? &*derived : nullptr;
 
   if (!log.assumed.empty()) r.warnings.push_back(log.assumed);
-  BandPass pass = band_pass(log, r.ramp_reset);
+  BandPass pass = band_pass(log, r.ramp_reset, observer);
   // A scale-factor error beyond 3 of its sds scales the plateau and the sawtooth the band is fitted to: the band is
   // read again from the output divided by 1 + eps, and eps is the product of the two passes' (1 + eps).
   double eps_first = 0.0;
   const bool noisy = pass.analysis && pass.analysis->fit_model == FitModel::kNoiseAware;
   if (pass.eps && !noisy && std::abs(pass.eps->error) > 3.0 * pass.eps->error_sd) {
     eps_first = pass.eps->error;
-    BandPass second = band_pass(rescaled(log, eps_first), r.ramp_reset);
+    BandPass second = band_pass(rescaled(log, eps_first), r.ramp_reset, observer);
     if (second.analysis && second.analysis->source == BandSource::kFit) pass = std::move(second);
     else eps_first = 0.0;
   }

@@ -33,6 +33,7 @@
 #include "foglab/analysis/sweep_log.hpp"
 #include "foglab/config/gyro_config.hpp"
 #include "foglab/core/enum_names.hpp"
+#include "foglab/core/fit_progress.hpp"
 #include "foglab/core/result_field.hpp"
 #include "foglab/procedures/deadband_result.hpp"
 #include "foglab/procedures/log_record.hpp"
@@ -154,8 +155,11 @@ struct AnalyzeResult {
 };
 
 // Throws InputError (naming log.source) for fewer than 30 samples, a constant applied rate, or blocks of
-// options.block_samples that leave fewer than 3 of them. gyro: optional (nullptr: the log alone).
-AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro);
+// options.block_samples that leave fewer than 3 of them. gyro: optional (nullptr: the log alone). observer (may be
+// empty) follows the fits of the procedures' analysis (analyze_sweep's passes; again when a scale-factor error is
+// divided out).
+AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, const GyroConfig* gyro,
+                          const FitObserver& observer = {});
 
 template <class V>
 void AnalyzeResult::visit(V& v) const {

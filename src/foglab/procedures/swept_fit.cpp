@@ -107,7 +107,7 @@ void fill_covariance(const SweptLoopModel& model, const SweepRecord& rec, const 
 // The fit with N parameters: scale, bias, (with N = 4) the K_s factor g, and last the initial ramp.
 template <int N>
 SweptFit fit_n(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial, FitWindow w,
-               double noise_rad_per_s, int max_iterations) {
+               double noise_rad_per_s, int max_iterations, const std::function<void(int)>& on_iteration) {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
   constexpr int kRamp = N - 1;
@@ -153,8 +153,10 @@ SweptFit fit_n(const SweptLoopModel& model, const SweepRecord& rec, SweptModelPa
   const double c_huber = 2.5 * std::max(noise_rad_per_s, 1e-15);
   double cost = huber_cost(data - model_out, c_huber);
   double lambda = 1e-3;
+  if (on_iteration) on_iteration(0);
   Eigen::MatrixXd jac = jacobian(x, model_out);
   for (fit.iterations = 0; fit.iterations < max_iterations; ++fit.iterations) {
+    if (on_iteration && fit.iterations > 0) on_iteration(fit.iterations);
     const Eigen::VectorXd res = data - model_out;
     const Eigen::VectorXd wt = huber_weights(res, c_huber);
     const Mat jtj = jac.transpose() * wt.asDiagonal() * jac;
@@ -205,9 +207,10 @@ SweptFit fit_n(const SweptLoopModel& model, const SweepRecord& rec, SweptModelPa
 }  // namespace
 
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& rec, SweptModelParams initial,
-                         FitWindow w, double noise_rad_per_s, int max_iterations, bool fit_ks_factor) {
-  return fit_ks_factor ? fit_n<4>(model, rec, initial, w, noise_rad_per_s, max_iterations)
-                       : fit_n<3>(model, rec, initial, w, noise_rad_per_s, max_iterations);
+                         FitWindow w, double noise_rad_per_s, int max_iterations,
+                         const std::function<void(int iterations)>& on_iteration, bool fit_ks_factor) {
+  return fit_ks_factor ? fit_n<4>(model, rec, initial, w, noise_rad_per_s, max_iterations, on_iteration)
+                       : fit_n<3>(model, rec, initial, w, noise_rad_per_s, max_iterations, on_iteration);
 }
 
 }  // namespace foglab

@@ -16,6 +16,8 @@
 // time constant, and with noise the exit from lock comes at a random time.
 #pragma once
 
+#include <functional>
+
 #include "foglab/procedures/swept_loop_model.hpp"
 
 namespace foglab {
@@ -43,11 +45,12 @@ struct SweptFit {
   bool degenerate = false;
 };
 
-// noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it). fit_ks_factor: also fit the K_s
-// factor g (SweptModelParams::ks_factor; a log's stand-in gyro, whose tau and K_s are not known), from
-// initial.ks_factor; else it is held.
+// noise_rad_per_s: the block-mean noise, which sets Huber's threshold (2.5 of it). on_iteration (may be empty) is
+// called with the iterations done, 0 before the first (a progress line's; the fit does not depend on it).
+// fit_ks_factor: also fit the K_s factor g (SweptModelParams::ks_factor; a log's stand-in gyro, whose tau and K_s
+// are not known), from initial.ks_factor; else it is held.
 SweptFit fit_swept_model(const SweptLoopModel& model, const SweepRecord& record, SweptModelParams initial,
                          FitWindow window, double noise_rad_per_s, int max_iterations = 100,
-                         bool fit_ks_factor = false);
+                         const std::function<void(int iterations)>& on_iteration = {}, bool fit_ks_factor = false);
 
 }  // namespace foglab
