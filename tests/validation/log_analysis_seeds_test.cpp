@@ -1,5 +1,5 @@
 // `analyze` without the gyro config on the paper's 2400 s self-test (issue 14 section 1): the paper's gyro
-// (examples/chen2020.toml: closed form +-0.05809 deg/h, tau/k = 67.35 s, no bias), swept at 1.2e-4 (deg/h)/s from
+// (examples/chen2020.toml: closed form +-0.05809 deg/h, tau/k = 67.33 s, no bias), swept at 1.2e-4 (deg/h)/s from
 // deadband's default span, the trace written as `deadband --out` writes it, read back as a log (rate_log.hpp) and
 // analysed from the log alone.
 //  - Noiseless: the band's half width and T within 2 % of the closed form, the centre within 2 % of the half width,
