@@ -64,9 +64,10 @@ struct AdaptiveSearchResult {
   std::array<double, 2> lower_bracket_rad_per_s{0.0, 0.0};
   std::array<double, 2> upper_bracket_rad_per_s{0.0, 0.0};
   // Each edge lies in its bracket [inner, outer] (a level that held, a level that reset), widened inwards by the
-  // probe's resolution (a level 1 % past the edge may hold its dwell), read at the middle: the sd of a value
-  // uniform over it, width / sqrt 12; half width and centre hypot(lower, upper) / 2. The band is resolved when the
-  // half width's sd is at most a third of it, as for the sweep.
+  // probe's resolution (a level 1 % past the edge may hold its dwell) and, under noise, outwards by two edge
+  // scatters N / sqrt(2 T) (a level inside may reset early), read at the middle: the sd of a value uniform over it,
+  // width / sqrt 12, with the scatter added; half width and centre hypot(lower, upper) / 2. The band is resolved
+  // when the half width's sd is at most a third of it, as for the sweep.
   double lower_sd_rad_per_s = 0.0;
   double upper_sd_rad_per_s = 0.0;
   double half_width_sd_rad_per_s = 0.0;
