@@ -129,14 +129,21 @@ void over_six_seeds(const MatrixGyro& g, Run one) {
   expect_sd_matches_scatter(g, halves, sd_sum);
 }
 
-void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method) {
+// model: the fit expected, the noise-aware one (every noisy point's locked ramp spreads by sigma_R >= 0.025 rad, past
+// its 0.02 rad) or, for a sine in the bipolar range, the ramp regression.
+void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method, FitModel model = FitModel::kNoiseAware) {
   over_six_seeds(g, [&](const GyroConfig& c, std::int64_t seed, const Band& truth) {
     DeadbandOptions o;
     o.method = method;
     const DeadbandResult r = run_deadband(c, o);
     EXPECT_TRUE(r.resolved) << g.name << " seed " << seed;
-    // Every noisy point's locked ramp spreads by sigma_R >= 0.03 rad, past the noise-aware fit's 0.02 rad.
-    EXPECT_EQ(r.fit_model, FitModel::kNoiseAware) << g.name << " seed " << seed;
+    EXPECT_EQ(r.fit_model, model) << g.name << " seed " << seed;
+    if (model == FitModel::kRampRegression) {
+      // The regression's residuals are the block noise itself: sigma_R = sqrt(D tau / A) from about 3000 blocks, a
+      // sample sd's relative sd of 1 / sqrt(2 * 3000) = 1.3 %, and the path's approximation error adds about 1 %:
+      // within 6 % (3 of their sum).
+      EXPECT_NEAR(r.locked_spread_rad, g.sigma_r_rad, 0.06 * g.sigma_r_rad) << g.name << " seed " << seed;
+    }
     const double error = r.half_width_rad_per_s() - truth.half;
     EXPECT_LE(std::abs(error), 3.0 * r.half_width_sd_rad_per_s)
         << g.name << " seed " << seed << ": half width off by " << error / truth.half << " of h, sd "
@@ -167,6 +174,17 @@ constexpr MatrixGyro kSine15Bipolar{"15-bit bipolar 2200 m, sine", 2200.0, 0.12,
                                     0.0, 100.0, Shape::kSine, 0.3};
 constexpr MatrixGyro kSine16{"16-bit centered 1000 m, sine", 1000.0, 0.08, 1550.0, 16, RampReset::kCentered, 5e-5, 0.0,
                              1000.0, Shape::kSine, 0.3};
+// The bipolar sine under noise (the ramp regression): the matrix's 15-bit sine, and a 14-bit 1000 m gyro with ten
+// times the amplitude and another phase; each at sigma_R = 0.025 and 0.04 rad (the locked ramp slips by 2 pi to the
+// range's other lock point now and then).
+constexpr MatrixGyro kSine15BipolarNoisy{"15-bit bipolar 2200 m, sine, sigma_R 0.04", 2200.0, 0.12, 1550.0, 15,
+                                         RampReset::kBipolar, 2e-5, 0.04, 100.0, Shape::kSine, 0.3};
+constexpr MatrixGyro kSine15BipolarQuiet{"15-bit bipolar 2200 m, sine, sigma_R 0.025", 2200.0, 0.12, 1550.0, 15,
+                                         RampReset::kBipolar, 2e-5, 0.025, 100.0, Shape::kSine, 0.3};
+constexpr MatrixGyro kSine14BipolarNoisy{"14-bit bipolar 1000 m, sine A 2e-4, sigma_R 0.04", 1000.0, 0.08, 1550.0, 14,
+                                         RampReset::kBipolar, 2e-4, 0.04, 4000.0, Shape::kSine, -1.2};
+constexpr MatrixGyro kSine14BipolarQuiet{"14-bit bipolar 1000 m, sine A 2e-4, sigma_R 0.025", 1000.0, 0.08, 1550.0,
+                                         14, RampReset::kBipolar, 2e-4, 0.025, 4000.0, Shape::kSine, -1.2};
 constexpr MatrixGyro kTable14{"14-bit wrap 2200 m, table", 2200.0, 0.12, 1550.0, 14, RampReset::kWrap, 1e-5, 0.0, 100.0,
                               Shape::kTable};
 constexpr MatrixGyro kCompact12Rough{"12-bit centered 500 m, sigma_R 0.2", 500.0, 0.07, 1310.0, 12, RampReset::kCentered,
@@ -271,6 +289,18 @@ TEST(DeadbandMatrix, NoiselessSlow18Injected) { expect_noiseless_point(kSlow18, 
 TEST(DeadbandMatrix, NoiselessSlow18Turntable) { expect_noiseless_point(kSlow18, DeadbandMethod::kTurntable); }
 TEST(DeadbandMatrix, NoiselessSine15BipolarInjected) {
   expect_noiseless_point(kSine15Bipolar, DeadbandMethod::kInjected);
+}
+TEST(DeadbandMatrix, NoisySine15BipolarInjected) {
+  expect_noisy_point(kSine15BipolarNoisy, DeadbandMethod::kInjected, FitModel::kRampRegression);
+}
+TEST(DeadbandMatrix, NoisySine15BipolarQuietInjected) {
+  expect_noisy_point(kSine15BipolarQuiet, DeadbandMethod::kInjected, FitModel::kRampRegression);
+}
+TEST(DeadbandMatrix, NoisySine14BipolarInjected) {
+  expect_noisy_point(kSine14BipolarNoisy, DeadbandMethod::kInjected, FitModel::kRampRegression);
+}
+TEST(DeadbandMatrix, NoisySine14BipolarQuietInjected) {
+  expect_noisy_point(kSine14BipolarQuiet, DeadbandMethod::kInjected, FitModel::kRampRegression);
 }
 TEST(DeadbandMatrix, NoiselessSine16Injected) { expect_noiseless_point(kSine16, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoiselessSine16Turntable) { expect_noiseless_point(kSine16, DeadbandMethod::kTurntable); }

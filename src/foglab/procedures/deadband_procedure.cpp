@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -19,6 +20,7 @@
 #include "foglab/procedures/board_procedure.hpp"
 #include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/procedures/drive_injector_warning.hpp"
+#include "foglab/procedures/ramp_regression.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "foglab/stimulus/turntable.hpp"
 
@@ -114,6 +116,33 @@ SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult
   return best;
 }
 
+// The ramp regression where it is the method: a sine in the bipolar range, on a record with a random source, from a
+// gyro whose K_s and tau are known (not a log's stand-in, whose K_s is fitted).
+std::optional<RampRegression> sine_ramp_regression(const GyroConfig& c, const SweepRecord& rec, bool noise_free,
+                                                   bool stand_in, const DerivedQuantities& d) {
+  if (noise_free || stand_in || c.crosstalk.model != CrosstalkModel::kSine ||
+      c.loop.ramp_reset != RampReset::kBipolar) {
+    return std::nullopt;
+  }
+  RampRegression rr = fit_ramp_regression(rec, d.sagnac_scale_s, d.tau_s);
+  if (!rr.ok) return std::nullopt;
+  return rr;
+}
+
+// The regression as the fit's result: scale A, bias b, their covariance, over the whole record.
+SweptFit regression_fit(const RampRegression& rr, const SweepRecord& rec) {
+  SweptFit f;
+  f.params = {rr.amplitude_rad, rr.bias_rad_per_s};
+  f.scale_sd = rr.amplitude_sd_rad;
+  f.bias_sd_rad_per_s = rr.bias_sd_rad_per_s;
+  f.scale_bias_cov_rad_per_s = rr.amplitude_bias_cov_rad2_per_s;
+  f.residual_rms_rad_per_s = rr.residual_rms_rad_per_s;
+  f.window = {0, rec.size(), 0.0, 0.0};
+  f.iterations = 1;
+  f.converged = true;
+  return f;
+}
+
 // The ramp's diffusion constant from the block noise outside the locked core (inside it, blocks longer than tau/k
 // see less noise). sigma_b from the first and the second differences of the block means (variances 2 sigma_b^2 and
 // 6 sigma_b^2 for white noise), robustly (1.4826 MAD), leaving out the blocks with a reset and their neighbours,
@@ -156,7 +185,13 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
   const double range = ramp_range_rad(c.loop.ramp_reset);
   const double k_eff = 2.0 * half * d.sagnac_scale_s / range;
   const double scatter = std::sqrt(std::max(0.0, r.diffusion_rad2_per_s * d.tau_s * k_eff)) / d.sagnac_scale_s;
-  if (r.source == BandSource::kFit) {
+  if (r.source == BandSource::kFit && r.fit_model == FitModel::kRampRegression) {
+    // The regression reads e(R) over the whole record, not at the edges' crossings: its covariance is all of it.
+    r.half_width_sd_rad_per_s = r.fit_half_width_sd_rad_per_s;
+    r.center_sd_rad_per_s = r.fit_center_sd_rad_per_s;
+    r.lower_sd_rad_per_s = r.fit_lower_sd_rad_per_s;
+    r.upper_sd_rad_per_s = r.fit_upper_sd_rad_per_s;
+  } else if (r.source == BandSource::kFit) {
     // One crossing of each edge: its scatter moves the half width and the centre by scatter / sqrt 2 each.
     r.half_width_sd_rad_per_s = std::hypot(r.fit_half_width_sd_rad_per_s, block, scatter / std::sqrt(2.0));
     r.center_sd_rad_per_s = std::hypot(r.fit_center_sd_rad_per_s, block, scatter / std::sqrt(2.0));
@@ -321,7 +356,22 @@ SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions&
 
 template SweepRecord record_sweep<BoardAxisView>(BoardAxisView&, double, const DeadbandOptions&);
 
-DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
+namespace {
+
+// A noisy sine gyro in the bipolar range is read by the ramp regression, whose blocks must be short against the lock
+// time constant tau / A (ramp_regression.hpp): the default block, one output period or 1/3000 of the sweep, at most
+// half of it (the gyro's default sweep gives 0.52 tau / A; a slower one would give longer blocks).
+void cap_sine_block(const GyroConfig& c, const DerivedQuantities& d, DeadbandOptions& o) {
+  if (o.block_s != 0.0 || c.crosstalk.model != CrosstalkModel::kSine || c.loop.ramp_reset != RampReset::kBipolar ||
+      simulation_is_noise_free(c) || !(c.crosstalk.amplitude_rad > 0.0)) {
+    return;
+  }
+  const double cap = 0.5 * d.tau_s / c.crosstalk.amplitude_rad;
+  if (sweep_duration_s(o) / 3000.0 > cap) o.block_s = std::max(d.output_period_s, cap);
+}
+
+// The sweep's defaults from the gyro: its span and rate (injected), or the table's span and rate.
+DeadbandOptions sweep_defaults(const GyroConfig& c, DeadbandOptions o) {
   const DerivedQuantities d = derive(c);
   double center = 0.0;
   double half = 0.0;
@@ -348,6 +398,14 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   }
   // Past east the table sweeps the input at Omega_h omega: omega = S / Omega_h, within the table's range.
   if (o.table_rate_deg_per_s == 0.0) o.table_rate_deg_per_s = std::min(100.0, lag_rate / h * kDegPerRad);
+  return o;
+}
+
+}  // namespace
+
+DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
+  o = sweep_defaults(c, o);
+  cap_sine_block(c, derive(c), o);
   return o;
 }
 
@@ -387,27 +445,44 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
   // lock as a narrower band: it only starts the fit of the ramp density, which models them.
   r.diffusion_rad2_per_s = noise_free ? 0.0 : ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
+  // A sine in the bipolar range: the regression on the ramp (ramp_regression.hpp) reads e(R) whatever the slips
+  // between the range's two lock points, and its residuals give D without the sawtooth that the block differences
+  // of a sine also hold (they read sigma_R 1.7x high on docs/self-test.md's gyro).
+  const std::optional<RampRegression> regression = sine_ramp_regression(c, r.record, noise_free, fit_ks_factor, d);
+  if (regression) r.diffusion_rad2_per_s = regression->diffusion_rad2_per_s;
   const bool noisy = start.scale > 0.0 &&
                      model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
-  const int passes = noisy ? 2 : 1;
-  const auto pass = [&](std::string_view what, int index) -> std::function<void(int)> {
-    if (!observer) return {};
-    return [&observer, what, index, passes](int i) { observer({what, passes > 1 ? "pass" : "", index, passes, i}); };
-  };
-  if (r.raw.found && start.scale > 0.0) {
-    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
-                            pass("the swept loop", 1), fit_ks_factor);
-  }
-  if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {
-    const std::function<void(int)> noise_aware = pass("the noise-aware model", 2);
-    if (noise_aware) noise_aware(0);  // sizing the density model's time steps takes a few predictions
-    model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
-    model.prepare_schedule(r.record, r.fit.window.first, r.fit.window.last, r.fit.window.initial_ramp_rad,
-                           r.fit.params);
-    r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30, noise_aware,
-                            fit_ks_factor);
-    r.fit_model = FitModel::kNoiseAware;
-    model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);  // for the exit time's spread below
+  if (noisy && regression) {
+    r.fit = regression_fit(*regression, r.record);
+    r.fit_model = FitModel::kRampRegression;
+  } else {
+    if (noisy && c.crosstalk.model == CrosstalkModel::kSine && c.loop.ramp_reset == RampReset::kBipolar &&
+        !fit_ks_factor) {
+      r.warnings.push_back(fmt::format("the ramp regression, which reads a noisy sine in the bipolar range, needs "
+                                       "blocks of at most {:.3g} s (tau / A) and got {:.3g} s: the noise-aware fit "
+                                       "stands in, and it reads this band biased (docs/self-test.md); use --block",
+                                       kMaxBlockToLockTime * d.tau_s / c.crosstalk.amplitude_rad, r.record.block_s));
+    }
+    const int passes = noisy ? 2 : 1;
+    const auto pass = [&](std::string_view what, int index) -> std::function<void(int)> {
+      if (!observer) return {};
+      return [&observer, what, index, passes](int i) { observer({what, passes > 1 ? "pass" : "", index, passes, i}); };
+    };
+    if (r.raw.found && start.scale > 0.0) {
+      r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
+                              pass("the swept loop", 1), fit_ks_factor);
+    }
+    if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {
+      const std::function<void(int)> noise_aware = pass("the noise-aware model", 2);
+      if (noise_aware) noise_aware(0);  // sizing the density model's time steps takes a few predictions
+      model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
+      model.prepare_schedule(r.record, r.fit.window.first, r.fit.window.last, r.fit.window.initial_ramp_rad,
+                             r.fit.params);
+      r.fit = fit_swept_model(model, r.record, r.fit.params, r.fit.window, r.raw.noise_rad_per_s, 30, noise_aware,
+                              fit_ks_factor);
+      r.fit_model = FitModel::kNoiseAware;
+      model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);  // for the exit time's spread below
+    }
   }
   r.locked_spread_rad = model.locked_spread_rad(r.diffusion_rad2_per_s, r.fit.params.scale);
   // The ARW the record's noise shows: sigma_phi = sqrt(2 D tau) per transit time, N = sigma_phi sqrt(tau) / K_s.

@@ -26,10 +26,13 @@ inline constexpr std::array kBandSourceNames{std::pair{std::string_view("fit"), 
                                              std::pair{std::string_view("none"), BandSource::kNone}};
 constexpr EnumNames<BandSource> enum_names(BandSource) { return kBandSourceNames; }
 
-// The swept-loop model the fit used: deterministic, or with noise the ramp's density (swept_loop_model.hpp).
-enum class FitModel { kDeterministic, kNoiseAware };
+// The model the fit used: the swept loop, deterministic or with noise the ramp's density (swept_loop_model.hpp); or,
+// for a sine in the bipolar range with noise, the regression of the output on the ramp it implies
+// (ramp_regression.hpp).
+enum class FitModel { kDeterministic, kNoiseAware, kRampRegression };
 inline constexpr std::array kFitModelNames{std::pair{std::string_view("deterministic"), FitModel::kDeterministic},
-                                           std::pair{std::string_view("noise-aware"), FitModel::kNoiseAware}};
+                                           std::pair{std::string_view("noise-aware"), FitModel::kNoiseAware},
+                                           std::pair{std::string_view("ramp-regression"), FitModel::kRampRegression}};
 constexpr EnumNames<FitModel> enum_names(FitModel) { return kFitModelNames; }
 
 // A band whose half width's sd exceeds this fraction of the half width is reported "not resolved".
