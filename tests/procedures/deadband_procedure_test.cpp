@@ -80,7 +80,8 @@ TEST(InjectedSelfTest, FindsTheSineBand) {
 // and centre must match the closed form within t_{M-1, 0.995} = 4.03 standard errors of the seeds' own scatter (plus
 // the noise-free model's tolerance), and the fit's reported standard deviation must agree with that scatter within
 // the 99 % range of a sample standard deviation from M = 6 values (ratio 0.4 to 2.5).
-void expect_noisy_band(GyroConfig c, double sigma_r_rad) {
+// model: the fit the procedure must choose (the noise-aware one; the ramp regression for a sine in the bipolar range).
+void expect_noisy_band(GyroConfig c, double sigma_r_rad, FitModel model = FitModel::kNoiseAware) {
   const DerivedQuantities d = derive(c);
   const double sigma_phi = sigma_r_rad * std::sqrt(2.0 * c.crosstalk.k);
   c.noise.arw_deg_per_sqrt_h = sigma_phi * std::sqrt(d.tau_s) / d.sagnac_scale_s * kDegPerRad * 60.0;
@@ -98,7 +99,7 @@ void expect_noisy_band(GyroConfig c, double sigma_r_rad) {
     c.noise.seed = seed;
     const DeadbandResult r = run_deadband(c, o);
     ASSERT_TRUE(r.fit_ok) << seed;
-    EXPECT_EQ(r.fit_model, FitModel::kNoiseAware);
+    EXPECT_EQ(r.fit_model, model);
     // D read from the record's noise: a MAD estimate of sigma_b from at least ~200 of the 1000 blocks (those outside
     // the locked core and away from resets) has a relative sd of about 1.17 / sqrt(200) = 8 %: 3 sd.
     EXPECT_NEAR(r.locked_spread_rad, sigma_r_rad, 0.25 * sigma_r_rad);
@@ -132,13 +133,20 @@ TEST(InjectedSelfTest, FindsTheBipolarBandWithNoise) { expect_noisy_band(fast_gy
 TEST(InjectedSelfTest, FindsTheCenteredBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kCentered), 0.1); }
 TEST(InjectedSelfTest, FindsTheWrapBandWithNoise) { expect_noisy_band(fast_gyro(RampReset::kWrap), 0.1); }
 // The sine on a circle (centered): a slip of the ramp is a reset. In the bipolar range, which holds two sine
-// periods, noise makes the ramp slip by 2 pi to the next lock point without a reset, and the fit is biased there
-// (docs/self-test.md, known limits).
+// periods, noise makes the ramp slip by 2 pi to the next lock point without a reset, and a fit of the expected output
+// to one record is biased there (docs/self-test.md); the procedure reads it by the ramp regression instead
+// (ramp_regression.hpp), which needs no model of the lock.
 TEST(InjectedSelfTest, FindsTheSineBandWithNoise) {
   GyroConfig c = test::sine_gyro(5e-4, 0.7, RampReset::kCentered, 15);
   c.loop.output_rate_hz = 4000.0;
   c.crosstalk.k = 5e-4;  // for expect_noisy_band's scales: the sine's slope at its lock point is at most A
   expect_noisy_band(c, 0.04);
+}
+TEST(InjectedSelfTest, FindsTheBipolarSineBandWithNoise) {
+  GyroConfig c = test::sine_gyro(5e-4, 0.7, RampReset::kBipolar, 15);
+  c.loop.output_rate_hz = 4000.0;
+  c.crosstalk.k = 5e-4;
+  expect_noisy_band(c, 0.04, FitModel::kRampRegression);
 }
 
 TEST(InjectedSelfTest, ATrueRateShiftsTheInjectedBandByItself) {
