@@ -185,6 +185,10 @@ constexpr MatrixGyro kSine14BipolarNoisy{"14-bit bipolar 1000 m, sine A 2e-4, si
                                          RampReset::kBipolar, 2e-4, 0.04, 4000.0, Shape::kSine, -1.2};
 constexpr MatrixGyro kSine14BipolarQuiet{"14-bit bipolar 1000 m, sine A 2e-4, sigma_R 0.025", 1000.0, 0.08, 1550.0,
                                          14, RampReset::kBipolar, 2e-4, 0.025, 4000.0, Shape::kSine, -1.2};
+// The gyro of docs/self-test.md's former known limit (A = 5e-4, theta = 0.7: the noise-aware fit read 28 to 48 deg/h
+// against 28.9 on it).
+constexpr MatrixGyro kSine15BipolarWide{"15-bit bipolar 2200 m, sine A 5e-4, sigma_R 0.04", 2200.0, 0.12, 1550.0, 15,
+                                        RampReset::kBipolar, 5e-4, 0.04, 4000.0, Shape::kSine, 0.7};
 constexpr MatrixGyro kTable14{"14-bit wrap 2200 m, table", 2200.0, 0.12, 1550.0, 14, RampReset::kWrap, 1e-5, 0.0, 100.0,
                               Shape::kTable};
 constexpr MatrixGyro kCompact12Rough{"12-bit centered 500 m, sigma_R 0.2", 500.0, 0.07, 1310.0, 12, RampReset::kCentered,
@@ -293,6 +297,10 @@ TEST(DeadbandMatrix, NoiselessSine15BipolarInjected) {
 TEST(DeadbandMatrix, NoisySine15BipolarInjected) {
   expect_noisy_point(kSine15BipolarNoisy, DeadbandMethod::kInjected, FitModel::kRampRegression);
 }
+// The band (+-1.16 deg/h) is within the horizontal earth rate: the turntable's record, read by the same regression.
+TEST(DeadbandMatrix, NoisySine15BipolarTurntable) {
+  expect_noisy_point(kSine15BipolarNoisy, DeadbandMethod::kTurntable, FitModel::kRampRegression);
+}
 TEST(DeadbandMatrix, NoisySine15BipolarQuietInjected) {
   expect_noisy_point(kSine15BipolarQuiet, DeadbandMethod::kInjected, FitModel::kRampRegression);
 }
@@ -301,6 +309,9 @@ TEST(DeadbandMatrix, NoisySine14BipolarInjected) {
 }
 TEST(DeadbandMatrix, NoisySine14BipolarQuietInjected) {
   expect_noisy_point(kSine14BipolarQuiet, DeadbandMethod::kInjected, FitModel::kRampRegression);
+}
+TEST(DeadbandMatrix, NoisySine15BipolarWideInjected) {
+  expect_noisy_point(kSine15BipolarWide, DeadbandMethod::kInjected, FitModel::kRampRegression);
 }
 TEST(DeadbandMatrix, NoiselessSine16Injected) { expect_noiseless_point(kSine16, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoiselessSine16Turntable) { expect_noiseless_point(kSine16, DeadbandMethod::kTurntable); }
