@@ -459,9 +459,11 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     if (noisy && c.crosstalk.model == CrosstalkModel::kSine && c.loop.ramp_reset == RampReset::kBipolar &&
         !fit_ks_factor) {
       r.warnings.push_back(fmt::format("the ramp regression, which reads a noisy sine in the bipolar range, needs "
-                                       "blocks of at most {:.3g} s (tau / A) and got {:.3g} s: the noise-aware fit "
-                                       "stands in, and it reads this band biased (docs/self-test.md); use --block",
-                                       kMaxBlockToLockTime * d.tau_s / c.crosstalk.amplitude_rad, r.record.block_s));
+                                       "blocks of at most {:.3g} s ({:g} tau / A) and got {:.3g} s: the noise-aware "
+                                       "fit stands in, and it reads this band biased (docs/self-test.md); use a "
+                                       "shorter --block",
+                                       kMaxBlockToLockTime * d.tau_s / c.crosstalk.amplitude_rad, kMaxBlockToLockTime,
+                                       r.record.block_s));
     }
     const int passes = noisy ? 2 : 1;
     const auto pass = [&](std::string_view what, int index) -> std::function<void(int)> {
