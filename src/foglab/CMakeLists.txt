@@ -17,7 +17,7 @@ foglab_add_layer(io SOURCES io/atomic_file.cpp io/trace_writer.cpp
 foglab_add_layer(analysis SOURCES analysis/allan_deviation.cpp analysis/allan_analysis.cpp analysis/noise_terms.cpp analysis/block_average.cpp
                  analysis/integrated_angle.cpp analysis/envelope_decimator.cpp
                  DEPS foglab::core Boost::headers Eigen3::Eigen fmt::fmt)
-foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/ramp_density.cpp procedures/swept_fit.cpp
+foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/ramp_density.cpp procedures/swept_fit.cpp procedures/fit_starts.cpp
                  procedures/zero_output.cpp procedures/deadband_procedure.cpp procedures/adaptive_edge_search.cpp
                  procedures/board_procedure.cpp procedures/suppression_evaluation.cpp procedures/log_analysis.cpp
                  procedures/log_record.cpp procedures/log_gyro.cpp procedures/scale_factor_fit.cpp procedures/log_columns.cpp

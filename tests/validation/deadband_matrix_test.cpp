@@ -9,12 +9,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
+#include "foglab/core/enum_names.hpp"
 #include "foglab/loop/lock_theory.hpp"
 #include "foglab/core/error.hpp"
 #include "foglab/procedures/adaptive_edge_search.hpp"
@@ -83,12 +86,24 @@ Band closed_form(const GyroConfig& c) {
   return {0.5 * (band->upper_rad - band->lower_rad), 0.5 * (band->upper_rad + band->lower_rad)};
 }
 
+// With FOGLAB_MATRIX_FIGURES set, each run's figures on stdout (docs/self-test.md's table is made from them).
+void print_figures(const MatrixGyro& g, DeadbandMethod method, std::int64_t seed, const DeadbandResult& r,
+                   const Band& truth) {
+  if (std::getenv("FOGLAB_MATRIX_FIGURES") == nullptr) return;
+  const double error = r.half_width_rad_per_s() - truth.half;
+  std::printf("figure | %s | %s | seed %lld | %s | half width %+.2f %% | sd %.2f %% | |error|/sd %.1f\n", g.name,
+              method == DeadbandMethod::kInjected ? "injected" : "turntable", static_cast<long long>(seed),
+              std::string(enum_to_name(r.fit_model)).c_str(), 100.0 * error / truth.half,
+              100.0 * r.half_width_sd_rad_per_s / truth.half, std::abs(error) / r.half_width_sd_rad_per_s);
+}
+
 void expect_noiseless_point(const MatrixGyro& g, DeadbandMethod method) {
   const GyroConfig c = make_gyro(g);
   const Band truth = closed_form(c);
   DeadbandOptions o;
   o.method = method;
   const DeadbandResult r = run_deadband(c, o);
+  print_figures(g, method, c.noise.seed, r, truth);
   EXPECT_TRUE(r.resolved) << g.name;
   // Issue 13 item 6: a record without noise gets the deterministic fit (the noise-aware one costs 10x and reads the
   // deterministic structure of a sine or a coarse ramp as noise).
@@ -134,6 +149,7 @@ void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method) {
     DeadbandOptions o;
     o.method = method;
     const DeadbandResult r = run_deadband(c, o);
+    print_figures(g, method, seed, r, truth);
     EXPECT_TRUE(r.resolved) << g.name << " seed " << seed;
     // Every noisy point's locked ramp spreads by sigma_R >= 0.03 rad, past the noise-aware fit's 0.02 rad.
     EXPECT_EQ(r.fit_model, FitModel::kNoiseAware) << g.name << " seed " << seed;
@@ -311,14 +327,14 @@ TEST(DeadbandMatrix, NoiselessCentered17Injected) { expect_noiseless_point(kCent
 TEST(DeadbandMatrix, NoiselessCentered17Turntable) { expect_noiseless_point(kCentered17, DeadbandMethod::kTurntable); }
 TEST(DeadbandMatrix, NoiselessCentered17Adaptive) { expect_adaptive_point(kCentered17); }
 
-// Known misses (measured 2026-12-18, docs/self-test.md "Validation matrix"; issue 13 open):
-//  - the 20-bit wrap gyro at sigma_R = 0.05: the noise-aware fit reads h 3 % low on average, |error| up to 3.4 sd;
-//  - the 14-bit bipolar gyro at sigma_R = 0.03: one seed of six 3 % low at 5 sd (the others within 0.5 %);
-//  - the 13-bit wrap gyro, noiseless, injected: the fit reads k 0.62 % low (h -0.62 % at 5.5 sd; residual rms 0.37
-//    deg/h against a band of 48 deg/h), the zero-output reading's lag-corrected lower edge 1.5 % inside.
+// Misses until the fit ran from several starts (fit_starts.hpp): the 13-bit wrap gyro's deterministic fit stopped
+// with its exit a block early (k -0.62 %, 5.5 sd), one 14-bit bipolar seed of six 3 % low at 5 sd.
+TEST(DeadbandMatrix, NoiselessWrap13Injected) { expect_noiseless_point(kWrap13, DeadbandMethod::kInjected); }
+TEST(DeadbandMatrix, NoisyBipolar14Injected) { expect_noisy_point(kBipolar14, DeadbandMethod::kInjected); }
+
+// Known miss (measured 2026-12-18, docs/self-test.md "Validation matrix"; issue 13 open): the 20-bit wrap gyro at
+// sigma_R = 0.05: the noise-aware fit reads h 3 % low on average, |error| up to 3.4 sd.
 TEST(DeadbandMatrix, DISABLED_NoisyWrap20Injected) { expect_noisy_point(kWrap20, DeadbandMethod::kInjected); }
-TEST(DeadbandMatrix, DISABLED_NoiselessWrap13Injected) { expect_noiseless_point(kWrap13, DeadbandMethod::kInjected); }
-TEST(DeadbandMatrix, DISABLED_NoisyBipolar14Injected) { expect_noisy_point(kBipolar14, DeadbandMethod::kInjected); }
 
 }  // namespace
 }  // namespace foglab

@@ -19,6 +19,7 @@
 #include "foglab/procedures/board_procedure.hpp"
 #include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/procedures/drive_injector_warning.hpp"
+#include "foglab/procedures/fit_starts.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "foglab/stimulus/turntable.hpp"
 
@@ -66,52 +67,6 @@ FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, doubl
   }
   w.last = std::min(rec.size(), i + 1);
   return w;
-}
-
-// Start of the fit. The scale: the plateau's k where the model is linear (else from the raw width). The centre:
-// from the exit, the first reset after the locked core, which comes when the input has passed the static edge by
-// the plateau (tau/k dOmega/dt): edge = Omega_exit - plateau, centre = edge -+ the half width the scale gives. The
-// entry is no guide (the last sawtooth cycle before lock ends anywhere near the edge). Then the best of a small grid
-// of biases around that, since a wrong count of resets in the window is a local minimum.
-SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult& r, const FitWindow& w) {
-  SweptModelParams p{model.configured_scale(), 0.0};
-  if (p.scale == 0.0) p.scale = r.k_plateau;  // nothing configured: the plateau's k
-  double lo = 0.0;
-  double hi = 0.0;
-  if (!r.raw.found || !(p.scale > 0.0) || !model.lock_interval(p, lo, hi) || !(hi > lo)) return p;
-  const SweepRecord& rec = r.record;
-  const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
-  p.scale = p.scale * raw_half / (0.5 * (hi - lo));
-  if (r.k_plateau > 0.0 && model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0) p.scale = r.k_plateau;  // linear
-  model.lock_interval({p.scale, 0.0}, lo, hi);
-  const double half = 0.5 * (hi - lo);
-  double center = 0.5 * (r.raw.lower_rad_per_s + r.raw.upper_rad_per_s);
-  std::size_t exit = r.raw.core_last;
-  while (exit < rec.size() && rec.resets[exit] == 0) ++exit;
-  if (r.raw.from_resets && exit < rec.size()) {
-    const double up = r.raw.sweep_rate_rad_per_s2 > 0.0 ? 1.0 : -1.0;
-    const double edge = rec.input_rad_per_s[exit] - r.raw.plateau_rad_per_s;
-    center = edge - up * half;
-  }
-  p.bias_rad_per_s = 0.5 * (lo + hi) - center;
-  // The plateau (and so the exit's lag) is exact only for the linear model: search wider for the others.
-  const bool linear = model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0;
-  const std::vector<double> scales = linear ? std::vector<double>{1.0} : std::vector<double>{0.8, 0.9, 1.0, 1.1, 1.25};
-  const int steps = linear ? 8 : 20;
-  SweptModelParams best = p;
-  double best_cost = -1.0;
-  for (int i = -steps; i <= steps; ++i)
-  for (double f : scales) {
-    const SweptModelParams q{p.scale * f, p.bias_rad_per_s + 0.02 * i * half};
-    const auto pred = model.predict(rec, q, w.first, w.last, w.initial_ramp_rad);
-    double cost = 0.0;
-    for (std::size_t j = 0; j < pred.size(); ++j) cost += std::pow(rec.output_rad_per_s[w.first + j] - pred[j], 2);
-    if (best_cost < 0.0 || cost < best_cost) {
-      best_cost = cost;
-      best = q;
-    }
-  }
-  return best;
 }
 
 // The ramp's diffusion constant from the block noise outside the locked core (inside it, blocks longer than tau/k
@@ -381,7 +336,8 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
 
   SweptLoopModel model(c);
   const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
-  const SweptModelParams start = initial_guess(model, r, window);
+  const std::vector<FitStart> starts = fit_starts(model, r.record, r.raw, r.k_plateau, window);
+  const SweptModelParams start = starts.empty() ? SweptModelParams{} : starts.front().params;
   // White noise makes the ramp diffuse (D = sigma_phi^2 / (2 tau)); the block noise tells sigma_phi: unlocked, a
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
@@ -395,7 +351,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     return [&observer, what, index, passes](int i) { observer({what, passes > 1 ? "pass" : "", index, passes, i}); };
   };
   if (r.raw.found && start.scale > 0.0) {
-    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
+    r.fit = fit_from_starts(model, r.record, starts, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
                             pass("the swept loop", 1), fit_ks_factor);
   }
   if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {

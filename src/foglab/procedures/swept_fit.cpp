@@ -199,6 +199,7 @@ SweptFit fit_n(const SweptLoopModel& model, const SweepRecord& rec, SweptModelPa
   fit.params = params_of(x);
   const Eigen::VectorXd res = data - model_out;
   fit.residual_rms_rad_per_s = std::sqrt(res.squaredNorm() / static_cast<double>(n));
+  fit.loss = cost;
   fit.window.initial_ramp_rad = x[kRamp];
   fill_covariance<N>(model, rec, w, x, res, jacobian(x, model_out), c_huber, fit);
   return fit;

@@ -38,6 +38,7 @@ struct SweptFit {
   // (the scale at the fitted g that moves the edges as the span does) with b.
   double scale_bias_cov_rad_per_s = 0.0;
   double residual_rms_rad_per_s = 0.0;  // of the block means in the window
+  double loss = 0.0;  // Huber's loss at the end, what the fit minimised (to compare fits from several starts)
   FitWindow window;  // with the fitted initial ramp
   int iterations = 0;
   bool converged = false;

@@ -1,0 +1,118 @@
+#include "foglab/procedures/fit_starts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace foglab {
+
+namespace {
+
+struct Scored {
+  FitStart start;
+  double cost = -1.0;  // sum of squared residuals; < 0: not evaluated
+};
+
+// The best of the points `at(i, u)` over i in [-count, count] and u in `ramps`, starting from `best`.
+template <class At>
+void keep_best(const SweptLoopModel& model, const SweepRecord& rec, const FitWindow& w, int count,
+               std::initializer_list<double> ramps, At at, Scored& best) {
+  for (int i = -count; i <= count; ++i) {
+    for (double u : ramps) {
+      const FitStart s = at(i, u);
+      const auto pred = model.predict(rec, s.params, w.first, w.last, s.initial_ramp_rad);
+      double cost = 0.0;
+      for (std::size_t j = 0; j < pred.size(); ++j) cost += std::pow(rec.output_rad_per_s[w.first + j] - pred[j], 2);
+      if (best.cost < 0.0 || cost < best.cost) best = {s, cost};
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<FitStart> fit_starts(const SweptLoopModel& model, const SweepRecord& rec, const ZeroOutputReading& raw,
+                                 double k_plateau, const FitWindow& w) {
+  SweptModelParams p{model.configured_scale(), 0.0};
+  if (p.scale == 0.0) p.scale = k_plateau;  // nothing configured: the plateau's k
+  double lo = 0.0;
+  double hi = 0.0;
+  if (!raw.found || !(p.scale > 0.0)) return {};
+  if (!model.lock_interval(p, lo, hi) || !(hi > lo)) return {FitStart{p, w.initial_ramp_rad}};
+  const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
+  p.scale = p.scale * raw_half / (0.5 * (hi - lo));
+  const bool linear = model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0;
+  if (k_plateau > 0.0 && linear) p.scale = k_plateau;
+  model.lock_interval({p.scale, 0.0}, lo, hi);
+  const double half = 0.5 * (hi - lo);
+  double center = 0.5 * (raw.lower_rad_per_s + raw.upper_rad_per_s);
+  std::size_t exit = raw.core_last;
+  while (exit < rec.size() && rec.resets[exit] == 0) ++exit;
+  if (raw.from_resets && exit < rec.size()) {
+    const double up = raw.sweep_rate_rad_per_s2 > 0.0 ? 1.0 : -1.0;
+    center = rec.input_rad_per_s[exit] - raw.plateau_rad_per_s - up * half;
+  }
+  p.bias_rad_per_s = 0.5 * (lo + hi) - center;
+  // The plateau (and so the exit's lag) is exact only for the linear model: search wider for the others.
+  const std::vector<double> scales = linear ? std::vector<double>{1.0} : std::vector<double>{0.8, 0.9, 1.0, 1.1, 1.25};
+  const int steps = linear ? 8 : 20;
+  const double travel = (w.first > 0 && rec.output_rad_per_s[w.first - 1] > 0.0 ? -0.5 : 0.5) *
+                        w.initial_ramp_span_rad;  // output > 0: a falling ramp
+  const double post_reset = w.initial_ramp_rad;
+  // Per scale the best with the post-reset ramp and the best of all ramps.
+  std::vector<Scored> at_reset;
+  std::vector<Scored> coarse;
+  for (double f : scales) {
+    const auto at = [&](int i, double u) {
+      return FitStart{{p.scale * f, p.bias_rad_per_s + 0.02 * i * half}, post_reset + u * travel};
+    };
+    Scored best;
+    keep_best(model, rec, w, steps, {0.0}, at, best);
+    at_reset.push_back(best);
+    keep_best(model, rec, w, steps, {0.5, 1.0}, at, best);
+    coarse.push_back(best);
+  }
+  const auto by_cost = [](const Scored& a, const Scored& b) { return a.cost < b.cost; };
+  std::sort(coarse.begin(), coarse.end(), by_cost);
+  std::vector<FitStart> starts{std::min_element(at_reset.begin(), at_reset.end(), by_cost)->start};
+  const double block_sweep = std::max(std::abs(raw.sweep_rate_rad_per_s2) * rec.block_s, 1e-4 * half);
+  const int medium = std::min(16, static_cast<int>(std::ceil(0.02 * half / block_sweep)));
+  for (std::size_t c = 0; c < std::min<std::size_t>(2, coarse.size()); ++c) {
+    Scored best = coarse[c];
+    if (best.start.initial_ramp_rad != starts.front().initial_ramp_rad ||
+        best.start.params.scale != starts.front().params.scale ||
+        best.start.params.bias_rad_per_s != starts.front().params.bias_rad_per_s) {
+      starts.push_back(best.start);
+    }
+    for (const auto& [count, step] : {std::pair{medium, block_sweep}, std::pair{8, block_sweep / 8.0}}) {
+      const FitStart around = best.start;
+      keep_best(model, rec, w, count, {-0.25, 0.0, 0.25}, [&](int i, double u) {
+        return FitStart{{around.params.scale, around.params.bias_rad_per_s + step * i}, around.initial_ramp_rad + u * travel};
+      }, best);
+    }
+    if (best.cost < coarse[c].cost) starts.push_back(best.start);
+  }
+  return starts;
+}
+
+SweptFit fit_from_starts(const SweptLoopModel& model, const SweepRecord& rec, const std::vector<FitStart>& starts,
+                         const FitWindow& window, double noise_rad_per_s, int max_iterations,
+                         const std::function<void(int iterations)>& on_iteration, bool fit_ks_factor) {
+  SweptFit best;
+  bool have = false;
+  int done = 0;
+  for (const FitStart& s : starts) {
+    FitWindow w = window;
+    w.initial_ramp_rad = s.initial_ramp_rad;
+    std::function<void(int)> counted;
+    if (on_iteration) counted = [&](int i) { on_iteration(done + i); };
+    SweptFit f = fit_swept_model(model, rec, s.params, w, noise_rad_per_s, max_iterations, counted, fit_ks_factor);
+    done += f.iterations + 1;
+    const bool better = !have || (best.degenerate && !f.degenerate) ||
+                        (f.degenerate == best.degenerate && std::isfinite(f.loss) && f.loss < best.loss);
+    if (better) best = std::move(f);
+    have = true;
+  }
+  return best;
+}
+
+}  // namespace foglab
