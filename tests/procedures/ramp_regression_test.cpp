@@ -61,7 +61,7 @@ TEST(RampRegression, ReadsTheSineOfANoiselessRecordInEachArchitecture) {
     EXPECT_NEAR(r.amplitude_rad, p.amplitude, tol * p.amplitude);
     // No bias in the simulation: b within the same fraction of the half width A / K_s.
     EXPECT_NEAR(r.bias_rad_per_s, 0.0, tol * p.amplitude / d.sagnac_scale_s);
-    // theta' is theta plus the record's unknown start: here the engine's R_0 = 0 (and half a DAC LSB, the code's floor).
+    // theta' is theta plus the record's unknown start: here the engine's R_0 = 0 (and the code's floor, half an LSB).
     EXPECT_NEAR(std::remainder(r.phase_rad - p.phase, kTwoPi), 0.0, 1e-2);
   }
 }

@@ -310,25 +310,26 @@ TEST(DeadbandMatrix, NoiselessSlow18Turntable) { expect_noiseless_point(kSlow18,
 TEST(DeadbandMatrix, NoiselessSine15BipolarInjected) {
   expect_noiseless_point(kSine15Bipolar, DeadbandMethod::kInjected);
 }
-TEST(DeadbandMatrix, NoisySine15BipolarInjected) {
-  expect_noisy_point(kSine15BipolarNoisy, DeadbandMethod::kInjected, FitModel::kRampRegression);
+// The bipolar sine under noise, read by the ramp regression. The 15-bit gyro's band (+-1.16 deg/h) is within the
+// horizontal earth rate: its turntable record too.
+struct NoisySinePoint {
+  const char* name;
+  const MatrixGyro* gyro;
+  DeadbandMethod method;
+};
+class NoisyBipolarSine : public ::testing::TestWithParam<NoisySinePoint> {};
+TEST_P(NoisyBipolarSine, ReadByTheRampRegression) {
+  expect_noisy_point(*GetParam().gyro, GetParam().method, FitModel::kRampRegression);
 }
-// The band (+-1.16 deg/h) is within the horizontal earth rate: the turntable's record, read by the same regression.
-TEST(DeadbandMatrix, NoisySine15BipolarTurntable) {
-  expect_noisy_point(kSine15BipolarNoisy, DeadbandMethod::kTurntable, FitModel::kRampRegression);
-}
-TEST(DeadbandMatrix, NoisySine15BipolarQuietInjected) {
-  expect_noisy_point(kSine15BipolarQuiet, DeadbandMethod::kInjected, FitModel::kRampRegression);
-}
-TEST(DeadbandMatrix, NoisySine14BipolarInjected) {
-  expect_noisy_point(kSine14BipolarNoisy, DeadbandMethod::kInjected, FitModel::kRampRegression);
-}
-TEST(DeadbandMatrix, NoisySine14BipolarQuietInjected) {
-  expect_noisy_point(kSine14BipolarQuiet, DeadbandMethod::kInjected, FitModel::kRampRegression);
-}
-TEST(DeadbandMatrix, NoisySine15BipolarWideInjected) {
-  expect_noisy_point(kSine15BipolarWide, DeadbandMethod::kInjected, FitModel::kRampRegression);
-}
+INSTANTIATE_TEST_SUITE_P(
+    DeadbandMatrix, NoisyBipolarSine,
+    ::testing::Values(NoisySinePoint{"Sine15Injected", &kSine15BipolarNoisy, DeadbandMethod::kInjected},
+                      NoisySinePoint{"Sine15Turntable", &kSine15BipolarNoisy, DeadbandMethod::kTurntable},
+                      NoisySinePoint{"Sine15QuietInjected", &kSine15BipolarQuiet, DeadbandMethod::kInjected},
+                      NoisySinePoint{"Sine14Injected", &kSine14BipolarNoisy, DeadbandMethod::kInjected},
+                      NoisySinePoint{"Sine14QuietInjected", &kSine14BipolarQuiet, DeadbandMethod::kInjected},
+                      NoisySinePoint{"Sine15WideInjected", &kSine15BipolarWide, DeadbandMethod::kInjected}),
+    [](const ::testing::TestParamInfo<NoisySinePoint>& point) { return std::string(point.param.name); });
 TEST(DeadbandMatrix, NoiselessSine16Injected) { expect_noiseless_point(kSine16, DeadbandMethod::kInjected); }
 TEST(DeadbandMatrix, NoiselessSine16Turntable) { expect_noiseless_point(kSine16, DeadbandMethod::kTurntable); }
 TEST(DeadbandMatrix, NoiselessSine16AdaptiveRefused) {

@@ -84,6 +84,14 @@ std::optional<RampRegression> sine_ramp_regression(const GyroConfig& c, const Sw
   return rr;
 }
 
+// Why a noisy bipolar sine record was not read by the ramp regression: its blocks were too long.
+std::string long_block_warning(const GyroConfig& c, const DerivedQuantities& d, double block_s) {
+  return fmt::format("the ramp regression, which reads a noisy sine in the bipolar range, needs blocks of at most "
+                     "{:.3g} s ({:g} tau / A) and got {:.3g} s: the noise-aware fit stands in, and it reads this band "
+                     "biased (docs/self-test.md); use a shorter --block",
+                     kMaxBlockToLockTime * d.tau_s / c.crosstalk.amplitude_rad, kMaxBlockToLockTime, block_s);
+}
+
 // The regression as the fit's result: scale A, bias b, their covariance, over the whole record.
 SweptFit regression_fit(const RampRegression& rr, const SweepRecord& rec) {
   SweptFit f;
@@ -393,9 +401,6 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   if (const auto band = band_model(c)) r.lag_rad_per_s = std::abs(r.raw.sweep_rate_rad_per_s2) * band->time_constant_s;
 
   SweptLoopModel model(c);
-  const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
-  const std::vector<FitStart> starts = fit_starts(model, r.record, r.raw, r.k_plateau, window);
-  const SweptModelParams start = starts.empty() ? SweptModelParams{} : starts.front().params;
   // White noise makes the ramp diffuse (D = sigma_phi^2 / (2 tau)); the block noise tells sigma_phi: unlocked, a
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
@@ -406,20 +411,19 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // of a sine also hold (they read sigma_R 1.7x high on docs/self-test.md's gyro).
   const std::optional<RampRegression> regression = sine_ramp_regression(c, r.record, noise_free, fit_ks_factor, d);
   if (regression) r.diffusion_rad2_per_s = regression->diffusion_rad2_per_s;
-  const bool noisy = start.scale > 0.0 &&
-                     model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
-  if (noisy && regression) {
+  if (regression &&
+      model.locked_spread_rad(r.diffusion_rad2_per_s, regression->amplitude_rad) >= SweptLoopModel::kMinSpreadRad) {
     r.fit = regression_fit(*regression, r.record);
     r.fit_model = FitModel::kRampRegression;
   } else {
-    if (noisy && c.crosstalk.model == CrosstalkModel::kSine && c.loop.ramp_reset == RampReset::kBipolar &&
-        !fit_ks_factor) {
-      r.warnings.push_back(fmt::format("the ramp regression, which reads a noisy sine in the bipolar range, needs "
-                                       "blocks of at most {:.3g} s ({:g} tau / A) and got {:.3g} s: the noise-aware "
-                                       "fit stands in, and it reads this band biased (docs/self-test.md); use a "
-                                       "shorter --block",
-                                       kMaxBlockToLockTime * d.tau_s / c.crosstalk.amplitude_rad, kMaxBlockToLockTime,
-                                       r.record.block_s));
+    const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
+    const std::vector<FitStart> starts = fit_starts(model, r.record, r.raw, r.k_plateau, window);
+    const SweptModelParams start = starts.empty() ? SweptModelParams{} : starts.front().params;
+    const bool noisy = start.scale > 0.0 &&
+                       model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
+    if (noisy && !regression && c.crosstalk.model == CrosstalkModel::kSine &&
+        c.loop.ramp_reset == RampReset::kBipolar && !noise_free && !fit_ks_factor) {
+      r.warnings.push_back(long_block_warning(c, d, r.record.block_s));
     }
     const int passes = noisy ? 2 : 1;
     const auto pass = [&](std::string_view what, int index) -> std::function<void(int)> {

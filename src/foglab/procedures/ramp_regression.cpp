@@ -69,7 +69,7 @@ RampRegression fit_ramp_regression(const SweepRecord& rec, double ks, double tau
   if (!lu.isInvertible() || lu.rcond() < 1e-12) return out;
   Eigen::Vector3d xtz = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i) xtz += rows[i].x * z[static_cast<Eigen::Index>(i)];
-  // Blocks longer than the lock time constant tau / A: the path within a block is not known well enough.
+  // Blocks longer than kMaxBlockToLockTime lock time constants tau / A: the path within them is not known.
   const Eigen::Vector3d p0 = lu.solve(xtz);
   if (!(ks * std::hypot(p0[1], p0[2]) * rec.block_s <= kMaxBlockToLockTime * tau)) return out;
   // The corrected score: p = (X^T X)^-1 (X^T (z - c(p)) + N K_s var(eps) sum dx/dR_{i+1}), c the speed correction
