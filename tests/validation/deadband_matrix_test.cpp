@@ -151,7 +151,7 @@ void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method) {
     const DeadbandResult r = run_deadband(c, o);
     print_figures(g, method, seed, r, truth);
     EXPECT_TRUE(r.resolved) << g.name << " seed " << seed;
-    // Every noisy point's locked ramp spreads by sigma_R >= 0.03 rad, past the noise-aware fit's 0.02 rad.
+    // Every noisy point's locked ramp spreads by sigma_R >= 0.03 rad, past the noise-aware fit's 0.01 rad.
     EXPECT_EQ(r.fit_model, FitModel::kNoiseAware) << g.name << " seed " << seed;
     const double error = r.half_width_rad_per_s() - truth.half;
     EXPECT_LE(std::abs(error), 3.0 * r.half_width_sd_rad_per_s)

@@ -65,7 +65,11 @@ class SweptLoopModel {
                         SweptModelParams reference);
   // sqrt(D tau / (s max|e0'|)): the locked ramp's standard deviation for diffusion D and scale s.
   double locked_spread_rad(double diffusion_rad2_per_s, double scale) const;
-  static constexpr double kMinSpreadRad = 0.02;
+  // Below this spread the deterministic model is used. At 0.02 the paper's gyro at sigma_R 0.02 took the
+  // deterministic fit on three seeds of six (spread estimates 0.019-0.020), which read the entry edge +0.9 to +1.4 %
+  // of h inside at an sd of 0.3 %; the noise-aware fit reads them -0.18 to +0.07 % (and at sigma_R 0.012 all six
+  // within 1.1 sd), the density model's cells (at most 2048) still 0.6 spreads or finer.
+  static constexpr double kMinSpreadRad = 0.01;
 
   // The standard deviation (s) of the time of the first reset at or after block `from`, in blocks [first, last)
   // from a ramp at initial_ramp_rad, under the density model: the exit from lock comes at a random time, which no
