@@ -62,7 +62,8 @@ TEST(InjectedSelfTest, FindsTheClosedFormBandOfEachArchitecture) {
     ASSERT_TRUE(r.raw.found);
     const double plateau = derive(c).tau_s / c.crosstalk.k * o.sweep_rate_rad_per_s2;
     EXPECT_NEAR(r.raw.plateau_rad_per_s, plateau, 0.1 * plateau);
-    EXPECT_NEAR(r.k_plateau, c.crosstalk.k, 0.1 * c.crosstalk.k);
+    ASSERT_TRUE(r.k_plateau.has_value());
+    EXPECT_NEAR(*r.k_plateau, c.crosstalk.k, 0.1 * c.crosstalk.k);
   }
 }
 

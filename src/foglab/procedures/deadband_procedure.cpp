@@ -44,6 +44,10 @@ void expected_band(const GyroConfig& c, double& center, double& half) {
 }
 
 
+// The sign of the crosstalk scale the fit keeps: the configuration's (a linear k < 0 locks across a wrap,
+// lock_theory.hpp; its stand-in's, for a log), else + (the plateau's k, the other shapes' scale factor).
+double scale_sign(const SweptLoopModel& model) { return model.configured_scale() < 0.0 ? -1.0 : 1.0; }
+
 // The fit window: from the last reset before the locked core (the model's ramp starts there at its post-reset value)
 // to the block after the second reset past it; the whole record when no reset bounds the core.
 FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, double ks, double tau) {
@@ -68,21 +72,35 @@ FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, doubl
   return w;
 }
 
-// Start of the fit. The scale: the plateau's k where the model is linear (else from the raw width). The centre:
-// from the exit, the first reset after the locked core, which comes when the input has passed the static edge by
-// the plateau (tau/k dOmega/dt): edge = Omega_exit - plateau, centre = edge -+ the half width the scale gives. The
-// entry is no guide (the last sawtooth cycle before lock ends anywhere near the edge). Then the best of a small grid
-// of biases around that, since a wrong count of resets in the window is a local minimum.
+// The exit's lag behind the static edge for k = -m < 0 (lock_theory.hpp). Locked, the ramp chatters at the wrap
+// (no plateau: the output is 0); past the edge by delta = K_s S t it leaves the wrap, x its distance from it, as
+//   tau dx/dt = delta + m x,  x(0) = 0:  x = (K_s S tau / m^2) (e^u - 1 - u),  u = t / T,  T = tau / m,
+// and resets at x = 2 pi: e^u - 1 - u = Q, Q = 2 pi m / (K_s S T) = span / (|S| T) (span 2 pi m / K_s, twice the half
+// width on a wrap or a centered ramp). The lag is |S| T u; u = ln(1 + u + Q) is a contraction from u = ln(1 + Q).
+double negative_k_exit_lag(double lag_scale, double span) {
+  if (!(lag_scale > 0.0) || !(span > 0.0)) return 0.0;
+  const double q = span / lag_scale;
+  double u = std::log1p(q);
+  for (int i = 0; i < 60; ++i) u = std::log1p(u + q);
+  return lag_scale * u;
+}
+
+// Start of the fit. The scale: the plateau's k where the model is linear with k > 0 (else from the raw width). The
+// centre: from the exit, the first reset after the locked core, which comes when the input has passed the static
+// edge by the exit's lag: the plateau (tau/k dOmega/dt) for k > 0, negative_k_exit_lag for k < 0. Then
+// edge = Omega_exit - lag, centre = edge -+ the half width the scale gives. The entry is no guide (the last sawtooth
+// cycle before lock ends anywhere near the edge). Then the best of a small grid of biases around that, since a wrong
+// count of resets in the window is a local minimum.
 SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult& r, const FitWindow& w) {
   SweptModelParams p{model.configured_scale(), 0.0};
-  if (p.scale == 0.0) p.scale = r.k_plateau;  // nothing configured: the plateau's k
+  if (p.scale == 0.0) p.scale = r.k_plateau.value_or(0.0);  // nothing configured: the plateau's k
   double lo = 0.0;
   double hi = 0.0;
-  if (!r.raw.found || !(p.scale > 0.0) || !model.lock_interval(p, lo, hi) || !(hi > lo)) return p;
+  if (!r.raw.found || p.scale == 0.0 || !model.lock_interval(p, lo, hi) || !(hi > lo)) return p;
   const SweepRecord& rec = r.record;
   const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
   p.scale = p.scale * raw_half / (0.5 * (hi - lo));
-  if (r.k_plateau > 0.0 && model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0) p.scale = r.k_plateau;  // linear
+  if (r.k_plateau && model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0) p.scale = *r.k_plateau;  // linear
   model.lock_interval({p.scale, 0.0}, lo, hi);
   const double half = 0.5 * (hi - lo);
   double center = 0.5 * (r.raw.lower_rad_per_s + r.raw.upper_rad_per_s);
@@ -90,7 +108,11 @@ SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult
   while (exit < rec.size() && rec.resets[exit] == 0) ++exit;
   if (r.raw.from_resets && exit < rec.size()) {
     const double up = r.raw.sweep_rate_rad_per_s2 > 0.0 ? 1.0 : -1.0;
-    const double edge = rec.input_rad_per_s[exit] - r.raw.plateau_rad_per_s;
+    const double lag = p.scale > 0.0 ? r.raw.plateau_rad_per_s
+                                     : up * negative_k_exit_lag(std::abs(r.raw.sweep_rate_rad_per_s2) *
+                                                                    model.lock_time_constant_s(p.scale),
+                                                                2.0 * half);
+    const double edge = rec.input_rad_per_s[exit] - lag;
     center = edge - up * half;
   }
   p.bias_rad_per_s = 0.5 * (lo + hi) - center;
@@ -172,10 +194,12 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
     r.upper_sd_rad_per_s = rising ? sd_exit : sd_entry;
     r.half_width_sd_rad_per_s = r.center_sd_rad_per_s = 0.5 * std::hypot(sd_entry, sd_exit);
   }
-  r.k_sd = half > 0.0 ? r.k_estimate * r.half_width_sd_rad_per_s / half : 0.0;
+  r.k_sd = half > 0.0 ? std::abs(r.k_estimate) * r.half_width_sd_rad_per_s / half : 0.0;
   if (c.crosstalk.model == CrosstalkModel::kLinear && r.source == BandSource::kFit) r.k_sd = r.fit.scale_sd;
-  r.time_constant_s = r.k_estimate > 0.0 ? d.tau_s / r.k_estimate : 0.0;
-  r.time_constant_sd_s = r.k_estimate > 0.0 ? r.time_constant_s * r.k_sd / r.k_estimate : 0.0;
+  // T = tau / |k|: the time constant of the approach to lock (k > 0) or of the escape from the wrap (k < 0).
+  const double k_abs = std::abs(r.k_estimate);
+  r.time_constant_s = k_abs > 0.0 ? d.tau_s / k_abs : 0.0;
+  r.time_constant_sd_s = k_abs > 0.0 ? r.time_constant_s * r.k_sd / k_abs : 0.0;
   r.resolved = r.raw.found && r.source != BandSource::kNone && half > 0.0 &&
                r.half_width_sd_rad_per_s <= kResolvedSdFraction * half;
   for (double* x : {&r.lower_sd_rad_per_s, &r.upper_sd_rad_per_s, &r.half_width_sd_rad_per_s, &r.center_sd_rad_per_s,
@@ -188,7 +212,8 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
 // edges inside the swept input, finite uncertainties, residuals no larger than the record's noise allows; whatever
 // it did, the numbers written stay finite.
 void judge_fit(DeadbandResult& r, const SweptLoopModel& model, bool noise_free, bool fit_ks_factor) {
-  r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
+  // The fit keeps the scale's sign (scale_sign): across zero the loop is another loop (a k < 0 locks at the wrap).
+  r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale * scale_sign(model) > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
     const auto [mn, mx] = std::minmax_element(r.record.input_rad_per_s.begin(), r.record.input_rad_per_s.end());
@@ -376,10 +401,16 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.theory_upper_rad_per_s = band->upper_rad;
   }
   r.raw = read_zero_output(r.record);
-  r.k_plateau = k_from_plateau(r.raw, d.tau_s);
-  if (const auto band = band_model(c)) r.lag_rad_per_s = std::abs(r.raw.sweep_rate_rad_per_s2) * band->time_constant_s;
-
   SweptLoopModel model(c);
+  // The plateau tau/k dOmega/dt is a k > 0 loop's: a k < 0 lock chatters at the wrap with zero output, and its
+  // plateau is no reading of k.
+  if (const double k = k_from_plateau(r.raw, d.tau_s); scale_sign(model) > 0.0 && k > 0.0) r.k_plateau = k;
+  if (const auto band = band_model(c)) {
+    const double lag_scale = std::abs(r.raw.sweep_rate_rad_per_s2) * band->time_constant_s;
+    r.lag_rad_per_s = scale_sign(model) > 0.0 ? lag_scale
+                                              : negative_k_exit_lag(lag_scale, 2.0 * band->half_width_rad_per_s);
+  }
+
   const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
   const SweptModelParams start = initial_guess(model, r, window);
   // White noise makes the ramp diffuse (D = sigma_phi^2 / (2 tau)); the block noise tells sigma_phi: unlocked, a
@@ -387,18 +418,18 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
   // lock as a narrower band: it only starts the fit of the ramp density, which models them.
   r.diffusion_rad2_per_s = noise_free ? 0.0 : ramp_diffusion(r.record, r.raw, d.sagnac_scale_s, d.tau_s);
-  const bool noisy = start.scale > 0.0 &&
+  const bool noisy = start.scale != 0.0 &&
                      model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
   const int passes = noisy ? 2 : 1;
   const auto pass = [&](std::string_view what, int index) -> std::function<void(int)> {
     if (!observer) return {};
     return [&observer, what, index, passes](int i) { observer({what, passes > 1 ? "pass" : "", index, passes, i}); };
   };
-  if (r.raw.found && start.scale > 0.0) {
+  if (r.raw.found && start.scale != 0.0) {
     r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
                             pass("the swept loop", 1), fit_ks_factor);
   }
-  if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {
+  if (noisy && r.fit.params.scale * scale_sign(model) > 0.0 && std::isfinite(r.fit.params.scale)) {
     const std::function<void(int)> noise_aware = pass("the noise-aware model", 2);
     if (noise_aware) noise_aware(0);  // sizing the density model's time steps takes a few predictions
     model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
@@ -428,7 +459,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.k_estimate = r.fit.params.scale;
   } else {
     const double width_phase = (r.upper_rad_per_s - r.lower_rad_per_s) * d.sagnac_scale_s;
-    r.k_estimate = width_phase / ramp_range_rad(c.loop.ramp_reset);
+    r.k_estimate = scale_sign(model) * width_phase / ramp_range_rad(c.loop.ramp_reset);
   }
   fill_uncertainty(r, c, d);
   return r;

@@ -55,7 +55,9 @@ struct DeadbandResult {
   double time_constant_sd_s = 0.0;
   bool resolved = false;
   ZeroOutputReading raw;
-  double k_plateau = 0.0;
+  // k = tau (dOmega/dt) / plateau (zero_output.hpp); empty when it does not apply: no reading, or a loop whose lock
+  // has no plateau (k < 0: the ramp chatters at the wrap, the output is 0).
+  std::optional<double> k_plateau;
   SweptFit fit;
   bool fit_ok = false;
   std::string fit_failure;  // why the fit is no measurement ("" when it is, or when it never ran)
@@ -149,7 +151,7 @@ struct ZeroOutputView {
     v("start_s", z.start_s, {});
     v("end_s", z.end_s, {});
     v("plateau_deg_per_h", z.plateau_rad_per_s, rate("locked plateau", z.found));
-    v("k_plateau", r.k_plateau, {.doc = "k from the plateau", .summary = z.found, .digits = 4});
+    v("k_plateau", r.k_plateau, {.doc = "k from the plateau", .summary = r.k_plateau.has_value(), .digits = 4});
     v("sweep_rate_deg_per_h_per_s", z.sweep_rate_rad_per_s2, deg_per_h("sweep rate", false, 5, "(deg/h)/s"));
     v("block_noise_deg_per_h", z.noise_rad_per_s, rate("block noise"));
     // The reading with its exit edge (the upper one of a rising sweep) moved back by the lag; the entry edge is

@@ -64,7 +64,7 @@ double SweptLoopModel::shape(double r) const { return crosstalk_error_rad(config
 bool SweptLoopModel::lock_interval(SweptModelParams p, double& lower, double& upper) const {
   GyroConfig c = config_;
   auto& x = c.crosstalk;
-  if (x.model == CrosstalkModel::kLinear) x.k = std::max(p.scale, 0.0);
+  if (x.model == CrosstalkModel::kLinear) x.k = p.scale;  // either sign (lock_theory.hpp)
   else if (x.model == CrosstalkModel::kSine) x.amplitude_rad = std::abs(p.scale);
   else
     for (double& e : c.table_data.error_rad) e *= p.scale;
@@ -265,12 +265,42 @@ std::vector<double> SweptLoopModel::predict_deterministic(const SweptRecordView&
     top = kPi;
     bottom = -kPi;
   }
+  // A k < 0 loop locks in Filippov's sliding mode at a wrap (lock_theory.hpp): both sides drift into it, the ramp
+  // chatters across it with a bounded unwrapped ramp. Stepping that chatter would leave the ramp up to a step's
+  // travel from the wrap (a tenth of a radian at T / 40), which delays the escape after the edge by a good part of T:
+  // the model holds the ramp at the wrap instead (unwrapped: at `bottom`) while the flow points into it from both
+  // sides, and leaves it at the time (interpolated within the step) when one side turns away.
+  const bool periodic = arch != RampReset::kBipolar;
+  const double below_top = ramp_after_reset(-1);
+  auto holds = [&](double at) { return periodic && rhs(at, bottom) < 0.0 && rhs(at, below_top) > 0.0; };
   double r = v.initial_ramp_rad;
   double wraps = 0.0;
   double t = rec.time_s[first] - 0.5 * block;
+  const bool at_top = std::abs(r - top) < 1e-9;
+  bool sliding = holds(t) && (at_top || std::abs(r - bottom) < 1e-9);
+  if (sliding) {
+    wraps = at_top ? 1.0 : 0.0;
+    r = bottom;
+  }
   for (std::size_t i = first; i < last; ++i) {
     const double start = r + kTwoPi * wraps;
     for (int k = 0; k < sub; ++k) {
+      if (sliding) {
+        if (holds(t + h)) {
+          t += h;
+          continue;
+        }
+        // Leave from the side whose drift turned away: v linear over the step, zero at the fraction f.
+        const bool down = !(rhs(t + h, below_top) > 0.0);
+        const double v0 = rhs(t, down ? below_top : bottom);
+        const double v1 = rhs(t + h, down ? below_top : bottom);
+        const double f = v0 != v1 ? std::clamp(v0 / (v0 - v1), 0.0, 1.0) : 0.0;
+        if (down) r = below_top, wraps -= 1.0;
+        sliding = false;
+        r = rk4(t + f * h, r, (1.0 - f) * h);
+        t += h;
+        continue;
+      }
       double rn = rk4(t, r, h);
       if (rn >= top || rn < bottom || (arch == RampReset::kBipolar && rn <= bottom)) {
         // Step to the boundary (its time interpolated within the step), reset there, then finish the step, so the
@@ -282,7 +312,14 @@ std::vector<double> SweptLoopModel::predict_deterministic(const SweptRecordView&
         wraps -= jump / kTwoPi;
         rb += jump;
         if (arch == RampReset::kBipolar) rb = edge == top ? std::min(rb, 0.0) : std::max(rb, 0.0);
-        rn = rk4(t + f * h, rb, (1.0 - f) * h);
+        if (holds(t + f * h)) {
+          // Into the sliding mode at the wrap just crossed: hold at `bottom` (a crossing of `bottom` is undone).
+          sliding = true;
+          if (edge == bottom) wraps += 1.0;
+          rn = bottom;
+        } else {
+          rn = rk4(t + f * h, rb, (1.0 - f) * h);
+        }
       }
       r = rn;
       t += h;
