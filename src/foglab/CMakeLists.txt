@@ -26,6 +26,7 @@ foglab_add_layer(procedures SOURCES procedures/swept_loop_model.cpp procedures/r
                  procedures/run_time_estimate.cpp procedures/rate_arguments.cpp procedures/deadband_arguments.cpp
                  procedures/deadband_plan.cpp procedures/firmware_selftest.cpp ${PROJECT_SOURCE_DIR}/hw/firmware/fog_selftest.c
                  procedures/command_arguments.cpp procedures/inject_formats.cpp procedures/drive_injector_warning.cpp
+                 procedures/crosstalk_sign.cpp
                  DEPS foglab::loop foglab::io foglab::analysis Eigen3::Eigen)
 # The self-test firmware (hw/firmware, C11) runs in the loop of procedures/firmware_selftest.cpp as it is.
 target_include_directories(foglab_procedures PRIVATE ${PROJECT_SOURCE_DIR}/hw/firmware)

@@ -35,7 +35,7 @@ struct Truth {
 Truth truth_of(const GyroConfig& c, double duration_s) {
   const auto band = lock_interval_rate_rad_per_s(c);
   const double half = 0.5 * (band->upper_rad - band->lower_rad);
-  return {band->lower_rad, band->upper_rad, half, derive(c).tau_s / c.crosstalk.k, 6.0 * half / duration_s};
+  return {band->lower_rad, band->upper_rad, half, derive(c).tau_s / std::abs(c.crosstalk.k), 6.0 * half / duration_s};
 }
 
 // A sweep from the band's centre -3 half widths to +3 over duration_s, as a log with the engine's reset counts.
@@ -56,7 +56,7 @@ SweepLog simulated_log(const GyroConfig& c, double duration_s) {
 }
 
 double model_error(const GyroConfig& c, const Truth& t) {
-  return 3.0 * c.crosstalk.k / c.loop.gain * t.half + derive(c).tau_s * t.sweep / c.loop.gain;
+  return 3.0 * std::abs(c.crosstalk.k) / c.loop.gain * t.half + derive(c).tau_s * t.sweep / c.loop.gain;
 }
 
 void expect_band(const AnalyzeResult& r, const GyroConfig& c, const Truth& t, const std::string& what) {
@@ -82,6 +82,7 @@ TEST(LogAnalysis, BandAndTimeConstantFromTheLogAlone) {
     o.ramp_reset = arch;
     const AnalyzeResult alone = analyze_log(log, o, nullptr);
     expect_band(alone, c, t, std::string(enum_to_name(arch)));
+    EXPECT_EQ(alone.k_sign, 1);  // the resets' jumps go away from zero
     EXPECT_FALSE(alone.k_estimate.has_value());
     const AnalyzeResult with = analyze_log(log, {}, &c);
     EXPECT_EQ(with.ramp_reset, arch);
@@ -91,6 +92,41 @@ TEST(LogAnalysis, BandAndTimeConstantFromTheLogAlone) {
     ASSERT_TRUE(with.k_estimate.has_value());
     EXPECT_NEAR(*with.k_estimate, derive(c).tau_s / *alone.time_constant_s, 1e-12 * kK);
     EXPECT_NEAR(*with.k_estimate, kK, 4.0 * *with.k_sd + 3.0 * kK * kK / c.loop.gain);
+  }
+}
+
+// A k < 0 log (loop/lock_theory.hpp: a lock across the wrap, [0, 2 pi m] on a wrap ramp, [-pi m, pi m] centered):
+// the log alone tells the sign (the output jumps toward zero at resets: procedures/crosstalk_sign.hpp) and, since a
+// k < 0 loop never locks on a bipolar ramp, reads the default architecture as wrap (a centered record's band is the
+// same in applied rate: the bias absorbs the difference). The band and T against the closed forms with the budget
+// above, the entry edge (the lower one of this rising sweep) with four times it: a k < 0 fit reads it from the exit
+// alone, the exit's edge less the span, each with the exit's error (tests/procedures/negative_k_deadband_test.cpp).
+// With the config, k = -tau / T; no plateau, so no k from it; the scale-factor error is 0 within 3 sds plus 3 m / K.
+TEST(LogAnalysis, NegativeKFromTheLogAlone) {
+  for (RampReset arch : {RampReset::kWrap, RampReset::kCentered}) {
+    const GyroConfig c = test::linear_gyro(-kK, arch, 15);
+    const Truth t = truth_of(c, 60.0);
+    const SweepLog log = simulated_log(c, 60.0);
+    const std::string what(enum_to_name(arch));
+    const AnalyzeResult r = analyze_log(log, {}, nullptr);
+    ASSERT_EQ(r.method, AnalyzeMethod::kFit) << what << (r.fit ? r.fit->failure : "");
+    EXPECT_EQ(r.k_sign, -1) << what;
+    EXPECT_EQ(r.ramp_reset, RampReset::kWrap) << what;
+    const double budget = model_error(c, t);
+    EXPECT_NEAR(*r.lower_rad_per_s, t.lower, 4.0 * *r.lower_sd_rad_per_s + 4.0 * budget) << what;
+    EXPECT_NEAR(*r.upper_rad_per_s, t.upper, 4.0 * *r.upper_sd_rad_per_s + budget) << what;
+    EXPECT_NEAR(*r.time_constant_s, t.time_constant, 4.0 * *r.time_constant_sd_s + 4.0 * budget / t.half * t.time_constant)
+        << what;
+    ASSERT_TRUE(r.scale_factor_error.has_value()) << what;
+    EXPECT_NEAR(*r.scale_factor_error, 0.0, 3.0 * *r.scale_factor_error_sd + 3.0 * kK / c.loop.gain) << what;
+    ASSERT_TRUE(r.zero_output_interval.has_value());
+    EXPECT_LT(std::abs(r.zero_output_interval->plateau_rad_per_s), 1e-3 * t.half) << what;
+    const AnalyzeResult with = analyze_log(log, {}, &c);
+    EXPECT_EQ(with.ramp_reset, arch) << what;  // the config's
+    EXPECT_EQ(with.k_sign, -1) << what;
+    ASSERT_TRUE(with.k_estimate.has_value());
+    EXPECT_NEAR(*with.k_estimate, -kK, 4.0 * *with.k_sd + 4.0 * budget / t.half * kK) << what;
+    EXPECT_FALSE(with.zero_output_interval->k_from_plateau.has_value()) << what;
   }
 }
 
@@ -195,6 +231,7 @@ TEST(LogAnalysis, JsonKeysInSpecOrder) {
                                       "scale_factor_error_sd_ppm",
                                       "time_constant_s",
                                       "time_constant_sd_s",
+                                      "k_sign",
                                       "k_estimate",
                                       "k_sd",
                                       "fit",

@@ -72,19 +72,6 @@ FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, doubl
   return w;
 }
 
-// The exit's lag behind the static edge for k = -m < 0 (lock_theory.hpp). Locked, the ramp chatters at the wrap
-// (no plateau: the output is 0); past the edge by delta = K_s S t it leaves the wrap, x its distance from it, as
-//   tau dx/dt = delta + m x,  x(0) = 0:  x = (K_s S tau / m^2) (e^u - 1 - u),  u = t / T,  T = tau / m,
-// and resets at x = 2 pi: e^u - 1 - u = Q, Q = 2 pi m / (K_s S T) = span / (|S| T) (span 2 pi m / K_s, twice the half
-// width on a wrap or a centered ramp). The lag is |S| T u; u = ln(1 + u + Q) is a contraction from u = ln(1 + Q).
-double negative_k_exit_lag(double lag_scale, double span) {
-  if (!(lag_scale > 0.0) || !(span > 0.0)) return 0.0;
-  const double q = span / lag_scale;
-  double u = std::log1p(q);
-  for (int i = 0; i < 60; ++i) u = std::log1p(u + q);
-  return lag_scale * u;
-}
-
 // Start of the fit. The scale: the plateau's k where the model is linear with k > 0 (else from the raw width). The
 // centre: from the exit, the first reset after the locked core, which comes when the input has passed the static
 // edge by the exit's lag: the plateau (tau/k dOmega/dt) for k > 0, negative_k_exit_lag for k < 0. Then
@@ -374,6 +361,19 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   // Past east the table sweeps the input at Omega_h omega: omega = S / Omega_h, within the table's range.
   if (o.table_rate_deg_per_s == 0.0) o.table_rate_deg_per_s = std::min(100.0, lag_rate / h * kDegPerRad);
   return o;
+}
+
+// Locked, the ramp chatters at the wrap (no plateau: the output is 0); past the edge by delta = K_s S t it leaves the
+// wrap, x its distance from it, as
+//   tau dx/dt = delta + m x,  x(0) = 0:  x = (K_s S tau / m^2) (e^u - 1 - u),  u = t / T,  T = tau / m,
+// and resets at x = 2 pi: e^u - 1 - u = Q, Q = 2 pi m / (K_s S T) = span / (|S| T) (the span 2 pi m / K_s is twice
+// the half width on a wrap or a centered ramp). u = ln(1 + u + Q) is a contraction from u = ln(1 + Q).
+double negative_k_exit_lag(double lag_scale, double span) {
+  if (!(lag_scale > 0.0) || !(span > 0.0)) return 0.0;
+  const double q = span / lag_scale;
+  double u = std::log1p(q);
+  for (int i = 0; i < 60; ++i) u = std::log1p(u + q);
+  return lag_scale * u;
 }
 
 bool simulation_is_noise_free(const GyroConfig& c) {

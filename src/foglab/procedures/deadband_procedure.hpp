@@ -46,6 +46,10 @@ SweepRecord record_sweep(Engine& engine, double duration, const DeadbandOptions&
 DeadbandResult analyze_sweep(const GyroConfig& config, SweepRecord record, DeadbandMethod method,
                              bool noise_free = false, const FitObserver& observer = {}, bool fit_ks_factor = false);
 
+// The exit's lag behind the static edge of a k = -m < 0 lock (lock_theory.hpp), |S| T u with u the root of
+// e^u - 1 - u = span / (|S| T): lag_scale = |S| T (T = tau / m), span = 2 pi m / K_s (see the .cpp); 0 for either 0.
+double negative_k_exit_lag(double lag_scale_rad_per_s, double span_rad_per_s);
+
 // Whether a run of `config` draws no random number: no ARW, and no suppression that randomises the modulation.
 bool simulation_is_noise_free(const GyroConfig& config);
 

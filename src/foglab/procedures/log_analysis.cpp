@@ -8,6 +8,7 @@
 #include "foglab/config/derived.hpp"
 #include "foglab/core/constants.hpp"
 #include "foglab/core/error.hpp"
+#include "foglab/procedures/crosstalk_sign.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
 #include "foglab/procedures/log_gyro.hpp"
 #include "foglab/procedures/scale_factor_fit.hpp"
@@ -65,7 +66,7 @@ Line fit_line(const SweepLog& s) {
 // The zero-output reading of the record, the one `deadband` reports for the same record. Its plateau is the median
 // of the run's central half: standard error sqrt(pi / 2) sigma_block / sqrt(blocks).
 ZeroOutputResult zero_output_result(const ZeroOutputReading& reading, const SweepRecord& record,
-                                    const DerivedQuantities* gyro) {
+                                    const DerivedQuantities* gyro, int k_sign) {
   ZeroOutputResult out;
   out.lower_rad_per_s = reading.lower_rad_per_s;
   out.upper_rad_per_s = reading.upper_rad_per_s;
@@ -75,7 +76,7 @@ ZeroOutputResult zero_output_result(const ZeroOutputReading& reading, const Swee
   out.blocks = static_cast<std::size_t>(std::max(run, 1.0));
   const double central = std::max(1.0, run - 2.0 * std::floor(run / 4.0));
   out.plateau_se_rad_per_s = std::sqrt(kPi / 2.0) * reading.noise_rad_per_s / std::sqrt(central);
-  if (gyro && reading.plateau_rad_per_s != 0.0) {
+  if (gyro && k_sign > 0 && reading.plateau_rad_per_s != 0.0) {  // k < 0: no plateau (the lock chatters)
     out.k_from_plateau = gyro->tau_s * reading.sweep_rate_rad_per_s2 / reading.plateau_rad_per_s;
   }
   out.start_s = reading.start_s;
@@ -87,6 +88,28 @@ ZeroOutputResult zero_output_result(const ZeroOutputReading& reading, const Swee
 double plateau_time_constant(const ZeroOutputReading& z) {
   const double t = z.sweep_rate_rad_per_s2 != 0.0 ? z.plateau_rad_per_s / z.sweep_rate_rad_per_s2 : 0.0;
   return t > 0.0 && std::isfinite(t) ? t : 0.0;
+}
+
+// T = tau / |k| of a k < 0 record, which has no plateau: every reset period holds the ramp's travel 2 pi, so the
+// output's integral over it is 2 pi tau / K_s = T span (span = 2 pi |k| / K_s). Over the whole periods outside the
+// locked run (between its first and last reset on each side): T = integral |y| dt / (periods span); 0 when fewer
+// than 2 periods.
+double time_constant_from_resets(const SweepRecord& rec, const ZeroOutputReading& raw, double span) {
+  double integral = 0.0;
+  double periods = 0.0;
+  const auto side = [&](std::size_t a, std::size_t b) {  // blocks [a, b)
+    std::size_t first = b, last = b;
+    for (std::size_t i = a; i < b; ++i) {
+      if (rec.resets[i] == 0) continue;
+      if (first == b) first = i;
+      last = i;
+      periods += first == i ? 0.0 : static_cast<double>(rec.resets[i]);
+    }
+    for (std::size_t i = first + 1; first < b && i <= last; ++i) integral += std::abs(rec.output_rad_per_s[i]) * rec.block_s;
+  };
+  side(0, raw.core_first);
+  side(raw.core_last, rec.size());
+  return periods >= 2.0 && span > 0.0 ? integral / (periods * span) : 0.0;
 }
 
 // The procedures' analysis on the stand-in gyro of the log (log_gyro.hpp), its K_s fitted too.
@@ -158,30 +181,41 @@ void fill_record(AnalyzeResult& out, const SweepLog& log, const LogRecord& lr) {
 struct BandPass {
   LogRecord record;
   ZeroOutputReading raw;
+  CrosstalkSignReading sign_reading;
+  int k_sign = 1;                     // the gyro config's, else the record's
+  RampReset arch = RampReset::kBipolar;  // the one analysed: a k < 0 record is no bipolar loop's (it never locks)
   double plateau_tc = 0.0;
   GyroConfig stand_in;
   std::optional<DeadbandResult> analysis;
   std::optional<ScaleFactorFit> eps;
 };
 
-BandPass band_pass(const SweepLog& log, RampReset arch, const FitObserver& observer) {
+BandPass band_pass(const SweepLog& log, RampReset arch, int config_sign, const FitObserver& observer) {
   BandPass p;
   p.record = record_of_log(log);
   p.raw = read_zero_output(p.record.record);
-  p.plateau_tc = plateau_time_constant(p.raw);
+  p.sign_reading = read_crosstalk_sign(p.record.record, p.raw.noise_rad_per_s);
+  p.k_sign = config_sign != 0 ? config_sign : p.sign_reading.sign;
+  p.arch = p.k_sign < 0 && arch == RampReset::kBipolar ? RampReset::kWrap : arch;
+  p.plateau_tc = p.k_sign > 0 ? plateau_time_constant(p.raw) : 0.0;
   if (!p.raw.found) return p;
-  // The stand-in's start: T from the plateau (else a fiftieth of the locked run), h the reading's less its exit lag.
+  // The stand-in's start: T from the plateau (k < 0: from the reset periods; else a fiftieth of the locked run), h
+  // the reading's less half its exit lag (negative_k_exit_lag for k < 0).
   const ZeroOutputReading& raw = p.raw;
-  const double tc0 =
-      p.plateau_tc > 0.0 ? p.plateau_tc : std::max(p.record.record.block_s, (raw.end_s - raw.start_s) / 50.0);
   const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
-  const double half0 = std::max(0.25 * raw_half, raw_half - 0.5 * std::abs(raw.sweep_rate_rad_per_s2) * tc0);
-  p.stand_in = log_gyro(arch, half0, tc0);
+  const double s_abs = std::abs(raw.sweep_rate_rad_per_s2);
+  double tc0 = p.k_sign > 0 ? p.plateau_tc : time_constant_from_resets(p.record.record, raw, 2.0 * raw_half);
+  if (!(tc0 > 0.0)) tc0 = std::max(p.record.record.block_s, (raw.end_s - raw.start_s) / 50.0);
+  const double lag = p.k_sign > 0 ? s_abs * tc0 : negative_k_exit_lag(s_abs * tc0, 2.0 * raw_half);
+  const double half0 = std::max(0.25 * raw_half, raw_half - 0.5 * lag);
+  p.stand_in = log_gyro(p.arch, half0, tc0, p.k_sign);
   p.analysis = stand_in_analysis(p.record.record, p.stand_in, observer);
   const DeadbandResult& m = *p.analysis;
   const double tc = m.time_constant_s > 0.0 ? m.time_constant_s : tc0;
   const auto eps_at = [&](double half) {
-    return fit_scale_factor(log, p.record.reset_samples, p.record.record, half, -m.center_rad_per_s(), tc, arch);
+    // Omega_in = applied + the loop's bias, which puts the band where the architecture has it.
+    const double bias = band_center_in_loop_rad_per_s(half, p.arch, p.k_sign) - m.center_rad_per_s();
+    return fit_scale_factor(log, p.record.reset_samples, p.record.record, half, bias, tc, p.arch, p.k_sign);
   };
   p.eps = eps_at(m.half_width_rad_per_s());
   // m(W) moves with h (by about h / 2 far from a bipolar band): the band's sd is eps's too, added in quadrature.
@@ -190,6 +224,35 @@ BandPass band_pass(const SweepLog& log, RampReset arch, const FitObserver& obser
   const auto lo = eps_at(std::max(0.5 * m.half_width_rad_per_s(), m.half_width_rad_per_s() - sd_h));
   if (p.eps && hi && lo) p.eps->error_sd = std::hypot(p.eps->error_sd, 0.5 * (hi->error - lo->error));
   return p;
+}
+
+// k's sign from a linear gyro config (0: none, read it from the record).
+int config_k_sign(const GyroConfig* gyro) {
+  if (!gyro || gyro->crosstalk.model != CrosstalkModel::kLinear || gyro->crosstalk.k == 0.0) return 0;
+  return gyro->crosstalk.k < 0.0 ? -1 : 1;
+}
+
+// What the reader should know of k's sign: how the record tells it, and the architecture a k < 0 record forces.
+void note_k_sign(AnalyzeResult& r, const BandPass& p, RampReset asked, int config_sign) {
+  r.k_sign = p.k_sign;
+  r.ramp_reset = p.arch;
+  const CrosstalkSignReading& s = p.sign_reading;
+  if (config_sign != 0 && s.sign != config_sign && std::max(s.votes_negative, s.votes_positive) >= 3) {
+    r.warnings.push_back(fmt::format("the gyro config's k is {} but the output's jumps at resets go {} zero ({} of {} "
+                                     "resets): the log may not be this gyro's",
+                                     config_sign < 0 ? "negative" : "positive", s.sign < 0 ? "toward" : "away from",
+                                     std::max(s.votes_negative, s.votes_positive), s.votes_negative + s.votes_positive));
+  }
+  if (p.k_sign > 0 || !p.raw.found) return;
+  if (config_sign == 0) {
+    r.warnings.push_back(fmt::format("k < 0: the output jumps toward zero at {} of {} resets (k > 0 jumps away from "
+                                     "it) and the locked output has no plateau (the ramp chatters across the wrap)",
+                                     s.votes_negative, s.votes_negative + s.votes_positive));
+  }
+  if (asked != p.arch) {
+    r.warnings.push_back("ramp reset read as wrap: a k < 0 loop never locks on a bipolar ramp; a wrap and a centered "
+                         "ramp give the same band in applied rate (--ramp-reset centered for the other)");
+  }
 }
 
 // The log with its output divided by 1 + eps.
@@ -215,18 +278,20 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
   const DerivedQuantities* d = derived ? &*derived : nullptr;
 
   if (!log.assumed.empty()) r.warnings.push_back(log.assumed);
-  BandPass pass = band_pass(log, r.ramp_reset, observer);
+  const int config_sign = config_k_sign(gyro);
+  BandPass pass = band_pass(log, r.ramp_reset, config_sign, observer);
   // A scale-factor error beyond 3 of its sds scales the plateau and the sawtooth the band is fitted to: the band is
   // read again from the output divided by 1 + eps, and eps is the product of the two passes' (1 + eps).
   double eps_first = 0.0;
   const bool noisy = pass.analysis && pass.analysis->fit_model == FitModel::kNoiseAware;
   if (pass.eps && !noisy && std::abs(pass.eps->error) > 3.0 * pass.eps->error_sd) {
     eps_first = pass.eps->error;
-    BandPass second = band_pass(rescaled(log, eps_first), r.ramp_reset, observer);
+    BandPass second = band_pass(rescaled(log, eps_first), r.ramp_reset, pass.k_sign, observer);
     if (second.analysis && second.analysis->source == BandSource::kFit) pass = std::move(second);
     else eps_first = 0.0;
   }
   fill_record(r, log, pass.record);
+  note_k_sign(r, pass, r.ramp_reset, config_sign);
   r.found = pass.raw.found;
   if (!pass.raw.found) {
     const Line line = fit_line(log);
@@ -235,7 +300,7 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
     r.scale_factor_error = line.scale_error;
     return r;
   }
-  r.zero_output_interval = zero_output_result(pass.raw, pass.record.record, d);
+  r.zero_output_interval = zero_output_result(pass.raw, pass.record.record, d, pass.k_sign);
   const DeadbandResult& m = *pass.analysis;
   fill_fit(r, m, pass.plateau_tc);
   fill_band(r, m);
@@ -244,8 +309,8 @@ AnalyzeResult analyze_log(const SweepLog& log, const AnalyzeOptions& options, co
     r.scale_factor_error_sd = (1.0 + eps_first) * pass.eps->error_sd;
   }
   if (d && r.time_constant_s) {
-    r.k_estimate = d->tau_s / *r.time_constant_s;
-    r.k_sd = *r.k_estimate * r.time_constant_sd_s.value_or(0.0) / *r.time_constant_s;
+    r.k_estimate = pass.k_sign * d->tau_s / *r.time_constant_s;
+    r.k_sd = std::abs(*r.k_estimate) * r.time_constant_sd_s.value_or(0.0) / *r.time_constant_s;
   }
   if (m.source != BandSource::kFit) {
     r.warnings.push_back(fmt::format("the swept-model fit failed{}; the band reported is the zero-output reading",

@@ -130,7 +130,10 @@ struct AnalyzeResult {
   std::optional<double> scale_factor_error_sd;
   std::optional<double> time_constant_s;  // T = tau / k
   std::optional<double> time_constant_sd_s;
-  std::optional<double> k_estimate;  // with a gyro config: tau / T
+  // +1, or -1 for a k < 0 loop (a lock across the wrap): the gyro config's (linear), else the record's
+  // (procedures/crosstalk_sign.hpp: the output's jumps at resets go toward zero).
+  int k_sign = 1;
+  std::optional<double> k_estimate;  // with a gyro config: k_sign tau / T
   std::optional<double> k_sd;
   std::optional<LogFitResult> fit;
   std::optional<ZeroOutputResult> zero_output_interval;
@@ -196,7 +199,8 @@ void AnalyzeResult::visit(V& v) const {
     with_sd({.doc = "tau/k (loop time constant)", .unit = "s", .summary = true, .digits = 5},
             sd_of(time_constant_sd_s)));
   v("time_constant_sd_s", time_constant_sd_s, {.doc = "sd of tau/k", .unit = "s"});
-  v("k_estimate", k_estimate, with_sd({.doc = "k = tau/T (--gyro)", .summary = k_estimate.has_value(), .digits = 5},
+  v("k_sign", k_sign, {.doc = "sign of k", .summary = k_sign < 0});
+  v("k_estimate", k_estimate, with_sd({.doc = "k = +-tau/T (--gyro)", .summary = k_estimate.has_value(), .digits = 5},
                                       sd_of(k_sd)));
   v("k_sd", k_sd, {.doc = "sd of k"});
   v("fit", fit, {.doc = "swept-model fit", .summary = true});

@@ -7,7 +7,7 @@
 // enters as D k^2 / K_s^2 = sigma_b^2 T_b / (2 T^2), the same for every stand-in (and so does the ARW it implies,
 // sigma_phi sqrt(tau) / K_s with sigma_phi = sqrt(2 D tau): sigma_b sqrt(T_b)). So the stand-in keeps the default
 // optics' tau (group index, coil length) and sets
-//   k = tau / T,   K_s = k (ramp range) / (2 h)   (the linear band's half width is k (ramp range) / (2 K_s))
+//   k = +-tau / T,   K_s = |k| (ramp range) / (2 h)   (the linear band's half width is k (ramp range) / (2 K_s))
 // through the coil diameter (K_s = 2 pi L D / (lambda c)). Linear crosstalk from the feedback DAC, no noise, no earth
 // rate (the log's applied rate is all the input there is).
 #pragma once
@@ -16,7 +16,8 @@
 
 namespace foglab {
 
-// half_width: the band's half width in input rate (rad/s); time_constant: T = tau / k (s); both positive.
-GyroConfig log_gyro(RampReset architecture, double half_width_rad_per_s, double time_constant_s);
+// half_width: the band's half width in input rate (rad/s); time_constant: T = tau / |k| (s); both positive.
+// k_sign: +1, or -1 for a k < 0 loop (a lock across the wrap: crosstalk_sign.hpp), k = -tau / T.
+GyroConfig log_gyro(RampReset architecture, double half_width_rad_per_s, double time_constant_s, int k_sign = 1);
 
 }  // namespace foglab

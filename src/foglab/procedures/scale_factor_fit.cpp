@@ -10,8 +10,9 @@ namespace {
 constexpr double kChunkPeriods = 10.0;
 constexpr std::size_t kMinPeriods = 4;
 
-// P / T (see the header); 0 inside the band.
-double period_ratio(double w, double h, RampReset arch) {
+// P / T (see the header); 0 inside the band. k < 0 mirrors the wrap.
+double period_ratio(double w, double h, RampReset arch, int sign) {
+  if (sign < 0 && arch == RampReset::kWrap) w = -w;
   const double aw = std::abs(w);
   switch (arch) {
     case RampReset::kBipolar: return aw > h ? std::log(aw / (aw - h)) : 0.0;
@@ -24,15 +25,15 @@ double period_ratio(double w, double h, RampReset arch) {
 }
 
 // The span h and the band [lo, hi] in Omega_in of a band of this half width: bipolar (-h, h), centered and wrap
-// h = 2 half, [-h/2, h/2) and (-h, 0].
+// h = 2 half, [-h/2, h/2) and (-h, 0] (k < 0: [0, h)).
 struct Span {
   double h, lo, hi;
 };
-Span span_of(double half, RampReset arch) {
+Span span_of(double half, RampReset arch, int sign) {
   switch (arch) {
     case RampReset::kBipolar: return {half, -half, half};
     case RampReset::kCentered: return {2.0 * half, -half, half};
-    case RampReset::kWrap: return {2.0 * half, -2.0 * half, 0.0};
+    case RampReset::kWrap: return sign < 0 ? Span{2.0 * half, 0.0, 2.0 * half} : Span{2.0 * half, -2.0 * half, 0.0};
   }
   return {half, -half, half};
 }
@@ -50,23 +51,28 @@ struct Sums {
 
 }  // namespace
 
-std::optional<double> sawtooth_mean_rad_per_s(double w, double h, RampReset arch) {
-  const double ratio = period_ratio(w, h, arch);
+std::optional<double> sawtooth_mean_rad_per_s(double w, double h, RampReset arch, int sign) {
+  const double ratio = period_ratio(w, h, arch, sign);
   if (!(ratio > 0.0) || !std::isfinite(ratio)) return std::nullopt;
   return (w > 0.0 ? 1.0 : -1.0) * h / ratio;
 }
 
+double band_center_in_loop_rad_per_s(double half, RampReset arch, int sign) {
+  const Span s = span_of(half, arch, sign);
+  return 0.5 * (s.lo + s.hi);
+}
+
 std::optional<ScaleFactorFit> fit_scale_factor(const SweepLog& log, const std::vector<std::size_t>& resets,
                                                const SweepRecord& rec, double half, double bias, double tc,
-                                               RampReset arch) {
+                                               RampReset arch, int sign) {
   if (!(half > 0.0)) return std::nullopt;
-  const Span s = span_of(half, arch);
+  const Span s = span_of(half, arch, sign);
   const auto far = [&](double w) { return w < s.lo - 0.5 * half || w > s.hi + 0.5 * half; };
   Sums sums;
   // y and m of one stretch, when far and unlocked.
   const auto add = [&](double y, double w_mean) {
     if (!far(w_mean)) return;
-    if (const auto m = sawtooth_mean_rad_per_s(w_mean, s.h, arch)) sums.add(y, *m);
+    if (const auto m = sawtooth_mean_rad_per_s(w_mean, s.h, arch, sign)) sums.add(y, *m);
   };
   if (resets.size() >= 2) {
     for (std::size_t j = 1; j < resets.size(); ++j) {
@@ -83,7 +89,7 @@ std::optional<ScaleFactorFit> fit_scale_factor(const SweepLog& log, const std::v
     std::size_t n = 0;
     for (std::size_t i = 0; i < rec.size(); ++i) {
       const double wi = rec.input_rad_per_s[i] + bias;
-      const double ratio = period_ratio(wi, s.h, arch);
+      const double ratio = period_ratio(wi, s.h, arch, sign);
       if (!far(wi) || !(ratio > 0.0)) {
         y = w = periods = 0.0;
         n = 0;
