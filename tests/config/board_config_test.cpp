@@ -105,8 +105,8 @@ TEST_F(BoardFile, RejectsNonFiniteAndOutOfRangeNumbers) {
                   3, "matrix_k[0][1]: must be finite");
   expect_rejected("axes = [\"x.toml\", \"y.toml\", \"z.toml\"]\n[crosstalk]\nmatrix_k = [[1.6e-7,0,0],[0,0,0],[0,-inf,0]]\n",
                   3, "matrix_k[2][1]: must be finite");
-  expect_rejected("axes = [\"x.toml\", \"y.toml\", \"z.toml\"]\n[crosstalk]\nmatrix_k = [[1.6e-7,0,0],[0,-1e-7,0],[0,0,0]]\n",
-                  3, "matrix_k[1][1]: value -1e-07 is out of range [0, 0.05]");
+  expect_rejected("axes = [\"x.toml\", \"y.toml\", \"z.toml\"]\n[crosstalk]\nmatrix_k = [[1.6e-7,0,0],[0,-0.06,0],[0,0,0]]\n",
+                  3, "matrix_k[1][1]: value -0.06 is out of range [-0.05, 0.05]");
   expect_rejected("axes = [\"x.toml\", \"y.toml\", \"z.toml\"]\n[crosstalk]\nmatrix_k = [[1.6e-7,0.2,0],[0,0,0],[0,0,0]]\n",
                   3, "out of range [-0.05, 0.05]");
 }

@@ -97,6 +97,31 @@ TEST(BoardProcedure, PapersProcedureWithoutInterAxisTermsReadsTheSelfBand) {
   EXPECT_NEAR(r.deadband.upper_rad_per_s, r.self_band_rad_per_s.upper_rad, 0.01 * half);
 }
 
+// A negative self term (every beta > 0 board's) on a wrap axis: the board's procedure reads the k < 0 closed form
+// [0, 2 pi m / K_s] (loop/lock_theory.hpp), to the single-axis k < 0 fit's tolerances
+// (tests/procedures/negative_k_deadband_test.cpp): the exit edge (the upper one of this rising sweep) to 2 m / K of the
+// half width plus a block's sweep, the entry edge to four times that.
+TEST(BoardProcedure, PapersProcedureReadsANegativeSelfTermsBand) {
+  Matrix3 k{};
+  for (std::size_t i = 0; i < 3; ++i) k[i][i] = kBoardK[i][i];
+  k[0][0] = -kBoardK[0][0];
+  BoardConfig b = make_board(k, 0.0);
+  b.axes[0].loop.ramp_reset = RampReset::kWrap;
+  const InterAxisResult r = paper_run(b, 1);
+  ASSERT_TRUE(r.self_band_exists);
+  const double m = kBoardK[0][0];
+  const double ks = derive(b.axes[0]).sagnac_scale_s;
+  EXPECT_NEAR(r.self_band_rad_per_s.lower_rad, 0.0, 1e-15);
+  EXPECT_NEAR(r.self_band_rad_per_s.upper_rad, kTwoPi * m / ks, 1e-9 * kTwoPi * m / ks);
+  ASSERT_EQ(r.deadband.source, BandSource::kFit) << r.deadband.fit_failure;
+  const double half = 0.5 * (r.self_band_rad_per_s.upper_rad - r.self_band_rad_per_s.lower_rad);
+  const double exit_tol =
+      2.0 * m / b.axes[0].loop.gain * half + r.deadband.options.sweep_rate_rad_per_s2 * r.deadband.record.block_s;
+  EXPECT_NEAR(r.deadband.lower_rad_per_s, r.self_band_rad_per_s.lower_rad, 4.0 * exit_tol);
+  EXPECT_NEAR(r.deadband.upper_rad_per_s, r.self_band_rad_per_s.upper_rad, exit_tol);
+  EXPECT_LT(r.deadband.k_estimate, 0.0);
+}
+
 TEST(BoardProcedure, PapersProcedureMeasuresTheSelfTermShiftedByTheInjectorsTerm) {
   for (int injector : {1, 2}) {
     const BoardConfig b = make_board(kBoardK, 0.0);

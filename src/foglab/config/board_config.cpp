@@ -41,10 +41,10 @@ Matrix3 read_matrix(const toml::node& node, const std::string& file) {
       else if (x.is_floating_point()) v = **x.as_floating_point();
       else throw InputError(located_message(file, line_of(x), where, "expected a number"));
       if (!std::isfinite(v)) throw InputError(located_message(file, line_of(x), where, "must be finite"));
-      const double lo = i == j ? 0.0 : -kMaxCrossK;
-      if (!(v >= lo && v <= kMaxCrossK)) {
+      // Either sign, the diagonal too: a self term k_ii < 0 locks across the wrap (loop/lock_theory.hpp).
+      if (!(v >= -kMaxCrossK && v <= kMaxCrossK)) {
         std::ostringstream os;
-        os << "value " << v << " is out of range [" << lo << ", " << kMaxCrossK << "]";
+        os << "value " << v << " is out of range [" << -kMaxCrossK << ", " << kMaxCrossK << "]";
         throw InputError(located_message(file, line_of(x), where, os.str()));
       }
       m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = v;
@@ -60,7 +60,7 @@ void reconcile_self_term(GyroConfig& axis, double& k_ii, const std::string& file
   CrosstalkParams& xt = axis.crosstalk;
   switch (xt.model) {
     case CrosstalkModel::kNone:
-      if (k_ii > 0.0) {
+      if (k_ii != 0.0) {
         xt.model = CrosstalkModel::kLinear;
         xt.k = k_ii;
       }

@@ -12,11 +12,12 @@
 //                                                    [0, 2 pi), interpolated and periodic, as a single-axis table
 // A pair with a table has k_ij = 0 in matrix_k (one description of the term, not two).
 // The self term k_ii is axis i's own [crosstalk] (PHYSICS.md section 4); the diagonal must agree with it:
-//   axis model "none"    -> the diagonal k_ii (>= 0) becomes the axis's linear self term (0: none);
+//   axis model "none"    -> the diagonal k_ii (either sign) becomes the axis's linear self term (0: none);
 //   axis model "linear"  -> k_ii must equal the axis's k (to 1e-9 relative): one number, stated twice, must agree;
 //   axis model "sine" / "table" -> k_ii must be 0 (the self term is the axis file's model);
 //   axis model "circuit" -> rejected (the board runs on the phase engine).
-// The off-diagonal terms lie in [-0.05, 0.05]. All axes share ramp_bits (one DAC type on the board) and the
+// Every term, the diagonal too, lies in [-0.05, 0.05] (a self term k_ii < 0 locks across a wrap, never on a bipolar
+// ramp: loop/lock_theory.hpp). All axes share ramp_bits (one DAC type on the board) and the
 // crosstalk source; an axis's [injector] crosstalk_k must be 0 (on the board the injecting DAC's crosstalk is k_ij).
 // Every error is an InputError "file:line: key: message".
 #pragma once
