@@ -1,4 +1,5 @@
 // `foglab deadband` end to end: SPEC fields for both methods and both strategies, bad arguments.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -88,6 +89,48 @@ TEST_F(DeadbandCli, AnalyzeWithTheGyroGivesBackTheSimulatedBand) {
   EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), -36.306, tol);
   EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), 36.306, tol);
   EXPECT_NEAR(j["k_estimate"].get<double>(), 1e-4, 1e-6);
+}
+
+// k < 0 end to end (loop/lock_theory.hpp): on a wrap ramp the band is [0, 2 pi m / K_s] = [0, 36.306] deg/h here, read
+// by deadband's fit with k's sign and no k from a plateau (there is none), and by analyze from the trace alone (the
+// sign from the resets' jumps, the ramp read as wrap). Tolerances as tests/procedures/negative_k_deadband_test.cpp:
+// the exit (upper) edge 2 m / K of the half width plus a block's sweep, the entry edge four times that; analyze's
+// beside 4 of its sds. On a bipolar ramp a k < 0 loop never locks: no band, exit 0, no NaN.
+TEST_F(DeadbandCli, NegativeKEndToEnd) {
+  std::string text = slurp(gyro_);
+  text.replace(text.find("\nk = 1e-4"), 9, "\nk = -1e-4");
+  const std::string bipolar = (dir_ / "negative_bipolar.toml").string();
+  std::ofstream(bipolar) << text;
+  text.replace(text.find("ramp_reset = \"bipolar\""), 22, "ramp_reset = \"wrap\"");
+  const std::string wrap = (dir_ / "negative_wrap.toml").string();
+  std::ofstream(wrap) << text;
+  std::string out;
+  const std::string csv = (dir_ / "negative.csv").string();
+  ASSERT_EQ(run("deadband " + wrap + " --sweep-rate 28 --out " + csv + " --json --no-points", &out), 0);
+  auto j = nlohmann::json::parse(out);
+  const double h = 0.5 * 36.306;
+  const double duration = 5.0 * h / 28.0;
+  const double exit_tol = 2.0 * 1e-4 / 0.25 * h + 28.0 * std::max(2.5e-4, duration / 3000.0);
+  EXPECT_EQ(j["half_width_source"], "fit");
+  EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), 0.0, 4.0 * exit_tol);
+  EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), 36.306, exit_tol);
+  EXPECT_LT(j["k_estimate"].get<double>(), 0.0);
+  EXPECT_TRUE(j["zero_output"]["k_plateau"].is_null());
+  ASSERT_EQ(run("analyze " + csv + " --json", &out), 0);
+  j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["k_sign"], -1);
+  EXPECT_EQ(j["ramp_reset"], "wrap");
+  EXPECT_EQ(j["method"], "fit");
+  EXPECT_NEAR(j["lower_deg_per_h"].get<double>(), 0.0, 4.0 * j["lower_sd_deg_per_h"].get<double>() + 4.0 * exit_tol);
+  EXPECT_NEAR(j["upper_deg_per_h"].get<double>(), 36.306, 4.0 * j["upper_sd_deg_per_h"].get<double>() + exit_tol);
+  ASSERT_EQ(run("analyze " + csv + " --gyro " + wrap + " --json", &out), 0);
+  j = nlohmann::json::parse(out);
+  EXPECT_NEAR(j["k_estimate"].get<double>(), -1e-4, 4.0 * j["k_sd"].get<double>() + 4.0 * exit_tol / (2.0 * h) * 1e-4);
+  EXPECT_FALSE(j["zero_output_interval"].contains("k_from_plateau"));
+  ASSERT_EQ(run("deadband " + bipolar + " --sweep-rate 28 --json --no-points", &out), 0);
+  j = nlohmann::json::parse(out);
+  EXPECT_FALSE(j["found"].get<bool>());
+  EXPECT_EQ(j["half_width_source"], "none");
 }
 
 TEST_F(DeadbandCli, BadArgumentsExitTwo) {

@@ -72,54 +72,99 @@ FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, doubl
   return w;
 }
 
-// Start of the fit. The scale: the plateau's k where the model is linear with k > 0 (else from the raw width). The
-// centre: from the exit, the first reset after the locked core, which comes when the input has passed the static
-// edge by the exit's lag: the plateau (tau/k dOmega/dt) for k > 0, negative_k_exit_lag for k < 0. Then
-// edge = Omega_exit - lag, centre = edge -+ the half width the scale gives. The entry is no guide (the last sawtooth
-// cycle before lock ends anywhere near the edge). Then the best of a small grid of biases around that, since a wrong
-// count of resets in the window is a local minimum.
-SweptModelParams initial_guess(const SweptLoopModel& model, const DeadbandResult& r, const FitWindow& w) {
-  SweptModelParams p{model.configured_scale(), 0.0};
-  if (p.scale == 0.0) p.scale = r.k_plateau.value_or(0.0);  // nothing configured: the plateau's k
+// The bias that puts the exit edge of p's band where the record's exit is: the first reset after the locked core
+// comes when the input has passed the static edge by the exit's lag, the plateau (tau/k dOmega/dt) for k > 0,
+// negative_k_exit_lag for k < 0: edge = Omega_exit - lag, centre = edge -+ the half width p gives (the raw reading's
+// centre when no reset bounds the core). The entry is no guide (the last sawtooth cycle before lock ends anywhere
+// near the edge).
+double bias_from_exit(const SweptLoopModel& model, const DeadbandResult& r, SweptModelParams p, double& half) {
   double lo = 0.0;
   double hi = 0.0;
-  if (!r.raw.found || p.scale == 0.0 || !model.lock_interval(p, lo, hi) || !(hi > lo)) return p;
+  model.lock_interval({p.scale, 0.0, p.ks_factor}, lo, hi);
+  half = 0.5 * (hi - lo);
   const SweepRecord& rec = r.record;
-  const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
-  p.scale = p.scale * raw_half / (0.5 * (hi - lo));
-  if (r.k_plateau && model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0) p.scale = *r.k_plateau;  // linear
-  model.lock_interval({p.scale, 0.0}, lo, hi);
-  const double half = 0.5 * (hi - lo);
   double center = 0.5 * (r.raw.lower_rad_per_s + r.raw.upper_rad_per_s);
   std::size_t exit = r.raw.core_last;
   while (exit < rec.size() && rec.resets[exit] == 0) ++exit;
   if (r.raw.from_resets && exit < rec.size()) {
     const double up = r.raw.sweep_rate_rad_per_s2 > 0.0 ? 1.0 : -1.0;
-    const double lag = p.scale > 0.0 ? r.raw.plateau_rad_per_s
-                                     : up * negative_k_exit_lag(std::abs(r.raw.sweep_rate_rad_per_s2) *
-                                                                    model.lock_time_constant_s(p.scale),
-                                                                2.0 * half);
-    const double edge = rec.input_rad_per_s[exit] - lag;
-    center = edge - up * half;
+    const double lag_scale = std::abs(r.raw.sweep_rate_rad_per_s2) * model.lock_time_constant_s(p.scale);
+    const double lag = p.scale > 0.0 ? r.raw.plateau_rad_per_s : up * negative_k_exit_lag(lag_scale, 2.0 * half);
+    center = rec.input_rad_per_s[exit] - lag - up * half;
   }
-  p.bias_rad_per_s = 0.5 * (lo + hi) - center;
-  // The plateau (and so the exit's lag) is exact only for the linear model: search wider for the others.
+  return 0.5 * (lo + hi) - center;
+}
+
+// Start of the fit. The scale: the plateau's k where the model is linear with k > 0, else the configured one (for
+// k > 0 rescaled to the raw width). The bias from the exit (bias_from_exit). Then the best of a small grid of biases
+// around that, since a wrong count of resets in the window is a local minimum; and of scales for the shapes whose
+// exit the plateau does not fix. A k < 0 lock starts at the first wrap past the edge, so the raw width (its entry a
+// cycle late) does not tell the span: a stand-in's (fit_ks_factor: the span through the K_s factor, T = tau / s) is
+// searched too, each candidate with the bias its exit gives; a config's k is its own start. A stand-in's cost has
+// local minima along the span (with K_s free the span trades against the bias), and the best start of the grid is not
+// always in the best one's basin: the starts are the best of each span (the first: that of the start's span for
+// k > 0, the best of all for k < 0), for the fit to begin from each where the record is noiseless.
+std::vector<SweptModelParams> initial_guess(const SweptLoopModel& model, const DeadbandResult& r, const FitWindow& w,
+                                            bool fit_ks_factor) {
+  SweptModelParams p{model.configured_scale(), 0.0};
+  if (p.scale == 0.0) p.scale = r.k_plateau.value_or(0.0);  // nothing configured: the plateau's k
+  double lo = 0.0;
+  double hi = 0.0;
+  if (!r.raw.found || p.scale == 0.0 || !model.lock_interval(p, lo, hi) || !(hi > lo)) return {p};
+  const SweepRecord& rec = r.record;
+  const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
+  if (p.scale > 0.0) p.scale = p.scale * raw_half / (0.5 * (hi - lo));
   const bool linear = model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0;
-  const std::vector<double> scales = linear ? std::vector<double>{1.0} : std::vector<double>{0.8, 0.9, 1.0, 1.1, 1.25};
+  if (r.k_plateau && linear) p.scale = *r.k_plateau;
+  double half = 0.0;
+  p.bias_rad_per_s = bias_from_exit(model, r, p, half);
+  std::vector<SweptModelParams> candidates;
+  std::vector<std::size_t> group;  // the span each candidate belongs to
+  std::size_t base = 0;            // the start's span
+  if (!linear) {  // the plateau (and so the exit's lag) is exact only for the linear model: search wider
+    for (double f : {0.8, 0.9, 1.0, 1.1, 1.25}) candidates.push_back({p.scale * f, p.bias_rad_per_s});
+    group.assign(candidates.size(), 0);
+  } else if (fit_ks_factor) {
+    // A stand-in's span 0.92 to 1.08 of the start's (k > 0: 0.96 to 1.04, the raw width less half the plateau's lag)
+    // and for k < 0 its T (from the reset periods and the raw span) 0.98 to 1.02 (k > 0: the plateau's, exact).
+    const bool negative = p.scale < 0.0;
+    const std::vector<double> spans = negative ? std::vector<double>{0.92, 0.96, 1.0, 1.04, 1.08}
+                                               : std::vector<double>{0.96, 0.98, 1.0, 1.02, 1.04};
+    const std::vector<double> times = negative ? std::vector<double>{0.98, 1.0, 1.02} : std::vector<double>{1.0};
+    base = spans.size() / 2;
+    for (std::size_t g = 0; g < spans.size(); ++g)
+    for (double t : times) {
+      SweptModelParams q{p.scale / t, 0.0, 1.0 / (spans[g] * t)};
+      double h = 0.0;
+      q.bias_rad_per_s = bias_from_exit(model, r, q, h);
+      candidates.push_back(q);
+      group.push_back(g);
+    }
+  } else {
+    candidates.push_back(p);
+    group.push_back(0);
+  }
   const int steps = linear ? 8 : 20;
-  SweptModelParams best = p;
-  double best_cost = -1.0;
+  const std::size_t groups = group.back() + 1;
+  std::vector<SweptModelParams> best(groups, p);
+  std::vector<double> best_cost(groups, -1.0);
   for (int i = -steps; i <= steps; ++i)
-  for (double f : scales) {
-    const SweptModelParams q{p.scale * f, p.bias_rad_per_s + 0.02 * i * half};
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    SweptModelParams q = candidates[c];
+    q.bias_rad_per_s += 0.02 * i * half;
     const auto pred = model.predict(rec, q, w.first, w.last, w.initial_ramp_rad);
     double cost = 0.0;
     for (std::size_t j = 0; j < pred.size(); ++j) cost += std::pow(rec.output_rad_per_s[w.first + j] - pred[j], 2);
-    if (best_cost < 0.0 || cost < best_cost) {
-      best_cost = cost;
-      best = q;
+    const std::size_t g = group[c];
+    if (best_cost[g] < 0.0 || cost < best_cost[g]) {
+      best_cost[g] = cost;
+      best[g] = q;
     }
   }
+  std::size_t first = base;
+  if (p.scale < 0.0)
+    for (std::size_t g = 0; g < groups; ++g) first = best_cost[g] < best_cost[first] ? g : first;
+  std::swap(best[0], best[first]);
   return best;
 }
 
@@ -412,7 +457,8 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   }
 
   const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
-  const SweptModelParams start = initial_guess(model, r, window);
+  const std::vector<SweptModelParams> starts = initial_guess(model, r, window, fit_ks_factor);
+  const SweptModelParams start = starts.front();
   // White noise makes the ramp diffuse (D = sigma_phi^2 / (2 tau)); the block noise tells sigma_phi: unlocked, a
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
@@ -428,6 +474,16 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   if (r.raw.found && start.scale != 0.0) {
     r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
                             pass("the swept loop", 1), fit_ks_factor);
+    // A noiseless record's fit from the other starts too (initial_guess), the lowest residual kept; a noisy one's
+    // noise-aware pass starts from the first's.
+    for (std::size_t i = 1; !noisy && i < starts.size(); ++i) {
+      const SweptFit other = fit_swept_model(model, r.record, starts[i], window, r.raw.noise_rad_per_s, 100, {},
+                                             fit_ks_factor);
+      if (other.params.scale * scale_sign(model) > 0.0 && std::isfinite(other.residual_rms_rad_per_s) &&
+          other.residual_rms_rad_per_s < r.fit.residual_rms_rad_per_s) {
+        r.fit = other;
+      }
+    }
   }
   if (noisy && r.fit.params.scale * scale_sign(model) > 0.0 && std::isfinite(r.fit.params.scale)) {
     const std::function<void(int)> noise_aware = pass("the noise-aware model", 2);
@@ -459,7 +515,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.k_estimate = r.fit.params.scale;
   } else {
     const double width_phase = (r.upper_rad_per_s - r.lower_rad_per_s) * d.sagnac_scale_s;
-    r.k_estimate = scale_sign(model) * width_phase / ramp_range_rad(c.loop.ramp_reset);
+    r.k_estimate = width_phase > 0.0 ? scale_sign(model) * width_phase / ramp_range_rad(c.loop.ramp_reset) : 0.0;
   }
   fill_uncertainty(r, c, d);
   return r;
@@ -577,7 +633,12 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
   r.options = o;
   r.options.progress = nullptr;
   r.options.fit_progress = nullptr;
-  if (r.source != BandSource::kFit) {
+  if (r.source == BandSource::kNone) {
+    const bool never = c.crosstalk.model == CrosstalkModel::kLinear && c.crosstalk.k < 0.0 &&
+                       c.loop.ramp_reset == RampReset::kBipolar;
+    r.warnings.push_back(std::string("no zero-output interval in the swept range: no band was found") +
+                         (never ? " (a k < 0 loop never locks on a bipolar ramp)" : ""));
+  } else if (r.source != BandSource::kFit) {
     // The best estimate is then only the model-free reading, which noise and the sweep's lag shift: say so.
     r.warnings.push_back(fmt::format("the swept-model fit failed{}; the band reported is the {} reading (a slower "
                                      "sweep or a wider --from/--to may let the fit converge)",
