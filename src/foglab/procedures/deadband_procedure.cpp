@@ -19,6 +19,8 @@
 #include "foglab/procedures/board_procedure.hpp"
 #include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/procedures/drive_injector_warning.hpp"
+#include "foglab/procedures/exit_lag.hpp"
+#include "foglab/procedures/fit_starts.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
 #include "foglab/stimulus/turntable.hpp"
 
@@ -70,102 +72,6 @@ FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, doubl
   }
   w.last = std::min(rec.size(), i + 1);
   return w;
-}
-
-// The bias that puts the exit edge of p's band where the record's exit is: the first reset after the locked core
-// comes when the input has passed the static edge by the exit's lag, the plateau (tau/k dOmega/dt) for k > 0,
-// negative_k_exit_lag for k < 0: edge = Omega_exit - lag, centre = edge -+ the half width p gives (the raw reading's
-// centre when no reset bounds the core). The entry is no guide (the last sawtooth cycle before lock ends anywhere
-// near the edge).
-double bias_from_exit(const SweptLoopModel& model, const DeadbandResult& r, SweptModelParams p, double& half) {
-  double lo = 0.0;
-  double hi = 0.0;
-  model.lock_interval({p.scale, 0.0, p.ks_factor}, lo, hi);
-  half = 0.5 * (hi - lo);
-  const SweepRecord& rec = r.record;
-  double center = 0.5 * (r.raw.lower_rad_per_s + r.raw.upper_rad_per_s);
-  std::size_t exit = r.raw.core_last;
-  while (exit < rec.size() && rec.resets[exit] == 0) ++exit;
-  if (r.raw.from_resets && exit < rec.size()) {
-    const double up = r.raw.sweep_rate_rad_per_s2 > 0.0 ? 1.0 : -1.0;
-    const double lag_scale = std::abs(r.raw.sweep_rate_rad_per_s2) * model.lock_time_constant_s(p.scale);
-    const double lag = p.scale > 0.0 ? r.raw.plateau_rad_per_s : up * negative_k_exit_lag(lag_scale, 2.0 * half);
-    center = rec.input_rad_per_s[exit] - lag - up * half;
-  }
-  return 0.5 * (lo + hi) - center;
-}
-
-// Start of the fit. The scale: the plateau's k where the model is linear with k > 0, else the configured one (for
-// k > 0 rescaled to the raw width). The bias from the exit (bias_from_exit). Then the best of a small grid of biases
-// around that, since a wrong count of resets in the window is a local minimum; and of scales for the shapes whose
-// exit the plateau does not fix. A k < 0 lock starts at the first wrap past the edge, so the raw width (its entry a
-// cycle late) does not tell the span: a stand-in's (fit_ks_factor: the span through the K_s factor, T = tau / s) is
-// searched too, each candidate with the bias its exit gives; a config's k is its own start. A stand-in's cost has
-// local minima along the span (with K_s free the span trades against the bias), and the best start of the grid is not
-// always in the best one's basin: the starts are the best of each span (the first: that of the start's span for
-// k > 0, the best of all for k < 0), for the fit to begin from each where the record is noiseless.
-std::vector<SweptModelParams> initial_guess(const SweptLoopModel& model, const DeadbandResult& r, const FitWindow& w,
-                                            bool fit_ks_factor) {
-  SweptModelParams p{model.configured_scale(), 0.0};
-  if (p.scale == 0.0) p.scale = r.k_plateau.value_or(0.0);  // nothing configured: the plateau's k
-  double lo = 0.0;
-  double hi = 0.0;
-  if (!r.raw.found || p.scale == 0.0 || !model.lock_interval(p, lo, hi) || !(hi > lo)) return {p};
-  const SweepRecord& rec = r.record;
-  const double raw_half = 0.5 * (r.raw.upper_rad_per_s - r.raw.lower_rad_per_s);
-  if (p.scale > 0.0) p.scale = p.scale * raw_half / (0.5 * (hi - lo));
-  const bool linear = model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0;
-  if (r.k_plateau && linear) p.scale = *r.k_plateau;
-  double half = 0.0;
-  p.bias_rad_per_s = bias_from_exit(model, r, p, half);
-  std::vector<SweptModelParams> candidates;
-  std::vector<std::size_t> group;  // the span each candidate belongs to
-  std::size_t base = 0;            // the start's span
-  if (!linear) {  // the plateau (and so the exit's lag) is exact only for the linear model: search wider
-    for (double f : {0.8, 0.9, 1.0, 1.1, 1.25}) candidates.push_back({p.scale * f, p.bias_rad_per_s});
-    group.assign(candidates.size(), 0);
-  } else if (fit_ks_factor) {
-    // A stand-in's span 0.92 to 1.08 of the start's (k > 0: 0.96 to 1.04, the raw width less half the plateau's lag)
-    // and for k < 0 its T (from the reset periods and the raw span) 0.98 to 1.02 (k > 0: the plateau's, exact).
-    const bool negative = p.scale < 0.0;
-    const std::vector<double> spans = negative ? std::vector<double>{0.92, 0.96, 1.0, 1.04, 1.08}
-                                               : std::vector<double>{0.96, 0.98, 1.0, 1.02, 1.04};
-    const std::vector<double> times = negative ? std::vector<double>{0.98, 1.0, 1.02} : std::vector<double>{1.0};
-    base = spans.size() / 2;
-    for (std::size_t g = 0; g < spans.size(); ++g)
-    for (double t : times) {
-      SweptModelParams q{p.scale / t, 0.0, 1.0 / (spans[g] * t)};
-      double h = 0.0;
-      q.bias_rad_per_s = bias_from_exit(model, r, q, h);
-      candidates.push_back(q);
-      group.push_back(g);
-    }
-  } else {
-    candidates.push_back(p);
-    group.push_back(0);
-  }
-  const int steps = linear ? 8 : 20;
-  const std::size_t groups = group.back() + 1;
-  std::vector<SweptModelParams> best(groups, p);
-  std::vector<double> best_cost(groups, -1.0);
-  for (int i = -steps; i <= steps; ++i)
-  for (std::size_t c = 0; c < candidates.size(); ++c) {
-    SweptModelParams q = candidates[c];
-    q.bias_rad_per_s += 0.02 * i * half;
-    const auto pred = model.predict(rec, q, w.first, w.last, w.initial_ramp_rad);
-    double cost = 0.0;
-    for (std::size_t j = 0; j < pred.size(); ++j) cost += std::pow(rec.output_rad_per_s[w.first + j] - pred[j], 2);
-    const std::size_t g = group[c];
-    if (best_cost[g] < 0.0 || cost < best_cost[g]) {
-      best_cost[g] = cost;
-      best[g] = q;
-    }
-  }
-  std::size_t first = base;
-  if (p.scale < 0.0)
-    for (std::size_t g = 0; g < groups; ++g) first = best_cost[g] < best_cost[first] ? g : first;
-  std::swap(best[0], best[first]);
-  return best;
 }
 
 // The ramp's diffusion constant from the block noise outside the locked core (inside it, blocks longer than tau/k
@@ -408,19 +314,6 @@ DeadbandOptions with_defaults(const GyroConfig& c, DeadbandOptions o) {
   return o;
 }
 
-// Locked, the ramp chatters at the wrap (no plateau: the output is 0); past the edge by delta = K_s S t it leaves the
-// wrap, x its distance from it, as
-//   tau dx/dt = delta + m x,  x(0) = 0:  x = (K_s S tau / m^2) (e^u - 1 - u),  u = t / T,  T = tau / m,
-// and resets at x = 2 pi: e^u - 1 - u = Q, Q = 2 pi m / (K_s S T) = span / (|S| T) (the span 2 pi m / K_s is twice
-// the half width on a wrap or a centered ramp). u = ln(1 + u + Q) is a contraction from u = ln(1 + Q).
-double negative_k_exit_lag(double lag_scale, double span) {
-  if (!(lag_scale > 0.0) || !(span > 0.0)) return 0.0;
-  const double q = span / lag_scale;
-  double u = std::log1p(q);
-  for (int i = 0; i < 60; ++i) u = std::log1p(u + q);
-  return lag_scale * u;
-}
-
 bool simulation_is_noise_free(const GyroConfig& c) {
   const SuppressionMethod m = c.suppression.method;
   return c.noise.arw_deg_per_sqrt_h == 0.0 && m != SuppressionMethod::kRandomWalkModulation &&
@@ -457,8 +350,9 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
   }
 
   const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
-  const std::vector<SweptModelParams> starts = initial_guess(model, r, window, fit_ks_factor);
-  const SweptModelParams start = starts.front();
+  const std::vector<FitStart> starts =
+      fit_starts(model, r.record, r.raw, r.k_plateau.value_or(0.0), window, fit_ks_factor);
+  const SweptModelParams start = starts.empty() ? SweptModelParams{} : starts.front().params;
   // White noise makes the ramp diffuse (D = sigma_phi^2 / (2 tau)); the block noise tells sigma_phi: unlocked, a
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
@@ -472,18 +366,8 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     return [&observer, what, index, passes](int i) { observer({what, passes > 1 ? "pass" : "", index, passes, i}); };
   };
   if (r.raw.found && start.scale != 0.0) {
-    r.fit = fit_swept_model(model, r.record, start, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
+    r.fit = fit_from_starts(model, r.record, starts, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
                             pass("the swept loop", 1), fit_ks_factor);
-    // A noiseless record's fit from the other starts too (initial_guess), the lowest residual kept; a noisy one's
-    // noise-aware pass starts from the first's.
-    for (std::size_t i = 1; !noisy && i < starts.size(); ++i) {
-      const SweptFit other = fit_swept_model(model, r.record, starts[i], window, r.raw.noise_rad_per_s, 100, {},
-                                             fit_ks_factor);
-      if (other.params.scale * scale_sign(model) > 0.0 && std::isfinite(other.residual_rms_rad_per_s) &&
-          other.residual_rms_rad_per_s < r.fit.residual_rms_rad_per_s) {
-        r.fit = other;
-      }
-    }
   }
   if (noisy && r.fit.params.scale * scale_sign(model) > 0.0 && std::isfinite(r.fit.params.scale)) {
     const std::function<void(int)> noise_aware = pass("the noise-aware model", 2);

@@ -10,6 +10,7 @@
 #include "foglab/core/error.hpp"
 #include "foglab/procedures/crosstalk_sign.hpp"
 #include "foglab/procedures/deadband_procedure.hpp"
+#include "foglab/procedures/exit_lag.hpp"
 #include "foglab/procedures/log_gyro.hpp"
 #include "foglab/procedures/scale_factor_fit.hpp"
 #include "foglab/procedures/zero_output.hpp"
