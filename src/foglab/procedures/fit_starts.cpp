@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "foglab/procedures/exit_lag.hpp"
+
 namespace foglab {
 
 namespace {
@@ -28,32 +30,64 @@ void keep_best(const SweptLoopModel& model, const SweepRecord& rec, const FitWin
   }
 }
 
-}  // namespace
-
-std::vector<FitStart> fit_starts(const SweptLoopModel& model, const SweepRecord& rec, const ZeroOutputReading& raw,
-                                 double k_plateau, const FitWindow& w) {
-  SweptModelParams p{model.configured_scale(), 0.0};
-  if (p.scale == 0.0) p.scale = k_plateau;  // nothing configured: the plateau's k
+// The bias that puts the exit edge of p's band where the record's exit is (see the header); half: p's half width.
+double bias_from_exit(const SweptLoopModel& model, const SweepRecord& rec, const ZeroOutputReading& raw,
+                      SweptModelParams p, double& half) {
   double lo = 0.0;
   double hi = 0.0;
-  if (!raw.found || !(p.scale > 0.0)) return {};
-  if (!model.lock_interval(p, lo, hi) || !(hi > lo)) return {FitStart{p, w.initial_ramp_rad}};
-  const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
-  p.scale = p.scale * raw_half / (0.5 * (hi - lo));
-  const bool linear = model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0;
-  if (k_plateau > 0.0 && linear) p.scale = k_plateau;
-  model.lock_interval({p.scale, 0.0}, lo, hi);
-  const double half = 0.5 * (hi - lo);
+  model.lock_interval({p.scale, 0.0, p.ks_factor}, lo, hi);
+  half = 0.5 * (hi - lo);
   double center = 0.5 * (raw.lower_rad_per_s + raw.upper_rad_per_s);
   std::size_t exit = raw.core_last;
   while (exit < rec.size() && rec.resets[exit] == 0) ++exit;
   if (raw.from_resets && exit < rec.size()) {
     const double up = raw.sweep_rate_rad_per_s2 > 0.0 ? 1.0 : -1.0;
-    center = rec.input_rad_per_s[exit] - raw.plateau_rad_per_s - up * half;
+    const double lag_scale = std::abs(raw.sweep_rate_rad_per_s2) * model.lock_time_constant_s(p.scale);
+    const double lag = p.scale > 0.0 ? raw.plateau_rad_per_s : up * negative_k_exit_lag(lag_scale, 2.0 * half);
+    center = rec.input_rad_per_s[exit] - lag - up * half;
   }
-  p.bias_rad_per_s = 0.5 * (lo + hi) - center;
-  // The plateau (and so the exit's lag) is exact only for the linear model: search wider for the others.
-  const std::vector<double> scales = linear ? std::vector<double>{1.0} : std::vector<double>{0.8, 0.9, 1.0, 1.1, 1.25};
+  return 0.5 * (lo + hi) - center;
+}
+
+// The grid's base points (see the header): the start p, its scales for a non-linear shape, or for a k < 0 stand-in
+// its spans and T, each with the bias its exit gives.
+std::vector<SweptModelParams> grid_bases(const SweptLoopModel& model, const SweepRecord& rec,
+                                        const ZeroOutputReading& raw, SweptModelParams p, bool linear,
+                                        bool fit_ks_factor) {
+  std::vector<SweptModelParams> bases;
+  if (!linear) {
+    for (double f : {0.8, 0.9, 1.0, 1.1, 1.25}) bases.push_back({p.scale * f, p.bias_rad_per_s});
+  } else if (p.scale < 0.0 && fit_ks_factor) {
+    for (double f : {0.92, 0.96, 1.0, 1.04, 1.08})
+    for (double t : {0.98, 1.0, 1.02}) {
+      SweptModelParams q{p.scale / t, 0.0, 1.0 / (f * t)};  // span s / g times f, T = tau / s times t
+      double half = 0.0;
+      q.bias_rad_per_s = bias_from_exit(model, rec, raw, q, half);
+      bases.push_back(q);
+    }
+  } else {
+    bases.push_back(p);
+  }
+  return bases;
+}
+
+}  // namespace
+
+std::vector<FitStart> fit_starts(const SweptLoopModel& model, const SweepRecord& rec, const ZeroOutputReading& raw,
+                                 double k_plateau, const FitWindow& w, bool fit_ks_factor) {
+  SweptModelParams p{model.configured_scale(), 0.0};
+  if (p.scale == 0.0) p.scale = k_plateau;  // nothing configured: the plateau's k
+  double lo = 0.0;
+  double hi = 0.0;
+  if (!raw.found || p.scale == 0.0) return {};
+  if (!model.lock_interval(p, lo, hi) || !(hi > lo)) return {FitStart{p, w.initial_ramp_rad}};
+  const double raw_half = 0.5 * (raw.upper_rad_per_s - raw.lower_rad_per_s);
+  if (p.scale > 0.0) p.scale = p.scale * raw_half / (0.5 * (hi - lo));
+  const bool linear = model.shape(1.0) == 1.0 && model.shape(2.0) == 2.0;
+  if (k_plateau > 0.0 && linear) p.scale = k_plateau;
+  double half = 0.0;
+  p.bias_rad_per_s = bias_from_exit(model, rec, raw, p, half);
+  const std::vector<SweptModelParams> bases = grid_bases(model, rec, raw, p, linear, fit_ks_factor);
   const int steps = linear ? 8 : 20;
   const double travel = (w.first > 0 && rec.output_rad_per_s[w.first - 1] > 0.0 ? -0.5 : 0.5) *
                         w.initial_ramp_span_rad;  // output > 0: a falling ramp
@@ -61,9 +95,11 @@ std::vector<FitStart> fit_starts(const SweptLoopModel& model, const SweepRecord&
   // Per scale the best with the post-reset ramp and the best of all ramps.
   std::vector<Scored> at_reset;
   std::vector<Scored> coarse;
-  for (double f : scales) {
+  for (const SweptModelParams& base : bases) {
     const auto at = [&](int i, double u) {
-      return FitStart{{p.scale * f, p.bias_rad_per_s + 0.02 * i * half}, post_reset + u * travel};
+      SweptModelParams q = base;
+      q.bias_rad_per_s += 0.02 * i * half;
+      return FitStart{q, post_reset + u * travel};
     };
     Scored best;
     keep_best(model, rec, w, steps, {0.0}, at, best);
@@ -80,13 +116,16 @@ std::vector<FitStart> fit_starts(const SweptLoopModel& model, const SweepRecord&
     Scored best = coarse[c];
     if (best.start.initial_ramp_rad != starts.front().initial_ramp_rad ||
         best.start.params.scale != starts.front().params.scale ||
-        best.start.params.bias_rad_per_s != starts.front().params.bias_rad_per_s) {
+        best.start.params.bias_rad_per_s != starts.front().params.bias_rad_per_s ||
+        best.start.params.ks_factor != starts.front().params.ks_factor) {
       starts.push_back(best.start);
     }
     for (const auto& [count, step] : {std::pair{medium, block_sweep}, std::pair{8, block_sweep / 8.0}}) {
       const FitStart around = best.start;
       keep_best(model, rec, w, count, {-0.25, 0.0, 0.25}, [&](int i, double u) {
-        return FitStart{{around.params.scale, around.params.bias_rad_per_s + step * i}, around.initial_ramp_rad + u * travel};
+        SweptModelParams q = around.params;
+        q.bias_rad_per_s += step * i;
+        return FitStart{q, around.initial_ramp_rad + u * travel};
       }, best);
     }
     if (best.cost < coarse[c].cost) starts.push_back(best.start);
