@@ -145,7 +145,7 @@ void over_six_seeds(const MatrixGyro& g, Run one) {
 }
 
 // model: the fit expected, the noise-aware one (every noisy point's locked ramp spreads by sigma_R >= 0.025 rad, past
-// its 0.02 rad) or, for a sine in the bipolar range, the ramp regression.
+// its 0.01 rad) or, for a sine in the bipolar range, the ramp regression.
 void expect_noisy_point(const MatrixGyro& g, DeadbandMethod method, FitModel model = FitModel::kNoiseAware) {
   over_six_seeds(g, [&](const GyroConfig& c, std::int64_t seed, const Band& truth) {
     DeadbandOptions o;

@@ -20,6 +20,7 @@
 #include "foglab/procedures/board_procedure.hpp"
 #include "foglab/procedures/deadband_plan.hpp"
 #include "foglab/procedures/drive_injector_warning.hpp"
+#include "foglab/procedures/exit_lag.hpp"
 #include "foglab/procedures/fit_starts.hpp"
 #include "foglab/procedures/ramp_regression.hpp"
 #include "foglab/stimulus/rate_profile.hpp"
@@ -46,6 +47,10 @@ void expected_band(const GyroConfig& c, double& center, double& half) {
   }
 }
 
+
+// The sign of the crosstalk scale the fit keeps: the configuration's (a linear k < 0 locks across a wrap,
+// lock_theory.hpp; its stand-in's, for a log), else + (the plateau's k, the other shapes' scale factor).
+double scale_sign(const SweptLoopModel& model) { return model.configured_scale() < 0.0 ? -1.0 : 1.0; }
 
 // The fit window: from the last reset before the locked core (the model's ramp starts there at its post-reset value)
 // to the block after the second reset past it; the whole record when no reset bounds the core.
@@ -170,10 +175,12 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
     r.upper_sd_rad_per_s = rising ? sd_exit : sd_entry;
     r.half_width_sd_rad_per_s = r.center_sd_rad_per_s = 0.5 * std::hypot(sd_entry, sd_exit);
   }
-  r.k_sd = half > 0.0 ? r.k_estimate * r.half_width_sd_rad_per_s / half : 0.0;
+  r.k_sd = half > 0.0 ? std::abs(r.k_estimate) * r.half_width_sd_rad_per_s / half : 0.0;
   if (c.crosstalk.model == CrosstalkModel::kLinear && r.source == BandSource::kFit) r.k_sd = r.fit.scale_sd;
-  r.time_constant_s = r.k_estimate > 0.0 ? d.tau_s / r.k_estimate : 0.0;
-  r.time_constant_sd_s = r.k_estimate > 0.0 ? r.time_constant_s * r.k_sd / r.k_estimate : 0.0;
+  // T = tau / |k|: the time constant of the approach to lock (k > 0) or of the escape from the wrap (k < 0).
+  const double k_abs = std::abs(r.k_estimate);
+  r.time_constant_s = k_abs > 0.0 ? d.tau_s / k_abs : 0.0;
+  r.time_constant_sd_s = k_abs > 0.0 ? r.time_constant_s * r.k_sd / k_abs : 0.0;
   r.resolved = r.raw.found && r.source != BandSource::kNone && half > 0.0 &&
                r.half_width_sd_rad_per_s <= kResolvedSdFraction * half;
   for (double* x : {&r.lower_sd_rad_per_s, &r.upper_sd_rad_per_s, &r.half_width_sd_rad_per_s, &r.center_sd_rad_per_s,
@@ -186,7 +193,8 @@ void fill_uncertainty(DeadbandResult& r, const GyroConfig& c, const DerivedQuant
 // edges inside the swept input, finite uncertainties, residuals no larger than the record's noise allows; whatever
 // it did, the numbers written stay finite.
 void judge_fit(DeadbandResult& r, const SweptLoopModel& model, bool noise_free, bool fit_ks_factor) {
-  r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale > 0.0 &&
+  // The fit keeps the scale's sign (scale_sign): across zero the loop is another loop (a k < 0 locks at the wrap).
+  r.fit_ok = !r.fit.degenerate && std::isfinite(r.fit.params.scale) && r.fit.params.scale * scale_sign(model) > 0.0 &&
              model.lock_interval(r.fit.params, r.fit_lower_rad_per_s, r.fit_upper_rad_per_s);
   if (r.fit_ok) {  // a band the sweep did not cross is no measurement
     const auto [mn, mx] = std::minmax_element(r.record.input_rad_per_s.begin(), r.record.input_rad_per_s.end());
@@ -397,10 +405,15 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.theory_upper_rad_per_s = band->upper_rad;
   }
   r.raw = read_zero_output(r.record);
-  r.k_plateau = k_from_plateau(r.raw, d.tau_s);
-  if (const auto band = band_model(c)) r.lag_rad_per_s = std::abs(r.raw.sweep_rate_rad_per_s2) * band->time_constant_s;
-
   SweptLoopModel model(c);
+  // The plateau tau/k dOmega/dt is a k > 0 loop's: a k < 0 lock chatters at the wrap with zero output, and its
+  // plateau is no reading of k.
+  if (const double k = k_from_plateau(r.raw, d.tau_s); scale_sign(model) > 0.0 && k > 0.0) r.k_plateau = k;
+  if (const auto band = band_model(c)) {
+    const double lag_scale = std::abs(r.raw.sweep_rate_rad_per_s2) * band->time_constant_s;
+    r.lag_rad_per_s = scale_sign(model) > 0.0 ? lag_scale
+                                              : negative_k_exit_lag(lag_scale, 2.0 * band->half_width_rad_per_s);
+  }
   // White noise makes the ramp diffuse (D = sigma_phi^2 / (2 tau)); the block noise tells sigma_phi: unlocked, a
   // block's output is -(tau / K_s) dR / T_b with var dR = 2 D T_b, so D = sigma_b^2 K_s^2 T_b / (2 tau^2). Where the
   // locked ramp then spreads over more than kMinSpreadRad, the deterministic fit reads the noise's early exits from
@@ -417,9 +430,10 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.fit_model = FitModel::kRampRegression;
   } else {
     const FitWindow window = fit_window(model, r, d.sagnac_scale_s, d.tau_s);
-    const std::vector<FitStart> starts = fit_starts(model, r.record, r.raw, r.k_plateau, window);
+    const std::vector<FitStart> starts =
+        fit_starts(model, r.record, r.raw, r.k_plateau.value_or(0.0), window, fit_ks_factor);
     const SweptModelParams start = starts.empty() ? SweptModelParams{} : starts.front().params;
-    const bool noisy = start.scale > 0.0 &&
+    const bool noisy = start.scale != 0.0 &&
                        model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
     if (noisy && !regression && c.crosstalk.model == CrosstalkModel::kSine &&
         c.loop.ramp_reset == RampReset::kBipolar && !noise_free && !fit_ks_factor) {
@@ -430,11 +444,11 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
       if (!observer) return {};
       return [&observer, what, index, passes](int i) { observer({what, passes > 1 ? "pass" : "", index, passes, i}); };
     };
-    if (r.raw.found && start.scale > 0.0) {
+    if (r.raw.found && start.scale != 0.0) {
       r.fit = fit_from_starts(model, r.record, starts, window, r.raw.noise_rad_per_s, noisy ? 20 : 100,
                               pass("the swept loop", 1), fit_ks_factor);
     }
-    if (noisy && r.fit.params.scale > 0.0 && std::isfinite(r.fit.params.scale)) {
+    if (noisy && r.fit.params.scale * scale_sign(model) > 0.0 && std::isfinite(r.fit.params.scale)) {
       const std::function<void(int)> noise_aware = pass("the noise-aware model", 2);
       if (noise_aware) noise_aware(0);  // sizing the density model's time steps takes a few predictions
       model.set_diffusion(r.diffusion_rad2_per_s, r.fit.params.scale);
@@ -465,7 +479,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     r.k_estimate = r.fit.params.scale;
   } else {
     const double width_phase = (r.upper_rad_per_s - r.lower_rad_per_s) * d.sagnac_scale_s;
-    r.k_estimate = width_phase / ramp_range_rad(c.loop.ramp_reset);
+    r.k_estimate = width_phase > 0.0 ? scale_sign(model) * width_phase / ramp_range_rad(c.loop.ramp_reset) : 0.0;
   }
   fill_uncertainty(r, c, d);
   return r;
@@ -583,7 +597,12 @@ DeadbandResult run_deadband(const GyroConfig& c, const DeadbandOptions& options)
   r.options = o;
   r.options.progress = nullptr;
   r.options.fit_progress = nullptr;
-  if (r.source != BandSource::kFit) {
+  if (r.source == BandSource::kNone) {
+    const bool never = c.crosstalk.model == CrosstalkModel::kLinear && c.crosstalk.k < 0.0 &&
+                       c.loop.ramp_reset == RampReset::kBipolar;
+    r.warnings.push_back(std::string("no zero-output interval in the swept range: no band was found") +
+                         (never ? " (a k < 0 loop never locks on a bipolar ramp)" : ""));
+  } else if (r.source != BandSource::kFit) {
     // The best estimate is then only the model-free reading, which noise and the sweep's lag shift: say so.
     r.warnings.push_back(fmt::format("the swept-model fit failed{}; the band reported is the {} reading (a slower "
                                      "sweep or a wider --from/--to may let the fit converge)",
