@@ -76,14 +76,17 @@ FitWindow fit_window(const SweptLoopModel& model, const DeadbandResult& r, doubl
   return w;
 }
 
-// The ramp regression where it is the method: a sine in the bipolar range, on a record with a random source, from a
+// Whether the ramp regression is the method: a sine in the bipolar range, on a record with a random source, from a
 // gyro whose K_s and tau are known (not a log's stand-in, whose K_s is fitted).
+bool reads_by_ramp_regression(const GyroConfig& c, bool noise_free, bool stand_in) {
+  return !noise_free && !stand_in && c.crosstalk.model == CrosstalkModel::kSine &&
+         c.loop.ramp_reset == RampReset::kBipolar;
+}
+
+// The ramp regression where it is the method (reads_by_ramp_regression) and its blocks allow it.
 std::optional<RampRegression> sine_ramp_regression(const GyroConfig& c, const SweepRecord& rec, bool noise_free,
                                                    bool stand_in, const DerivedQuantities& d) {
-  if (noise_free || stand_in || c.crosstalk.model != CrosstalkModel::kSine ||
-      c.loop.ramp_reset != RampReset::kBipolar) {
-    return std::nullopt;
-  }
+  if (!reads_by_ramp_regression(c, noise_free, stand_in)) return std::nullopt;
   RampRegression rr = fit_ramp_regression(rec, d.sagnac_scale_s, d.tau_s);
   if (!rr.ok) return std::nullopt;
   return rr;
@@ -333,8 +336,8 @@ namespace {
 // time constant tau / A (ramp_regression.hpp): the default block, one output period or 1/3000 of the sweep, at most
 // half of it (the gyro's default sweep gives 0.52 tau / A; a slower one would give longer blocks).
 void cap_sine_block(const GyroConfig& c, const DerivedQuantities& d, DeadbandOptions& o) {
-  if (o.block_s != 0.0 || c.crosstalk.model != CrosstalkModel::kSine || c.loop.ramp_reset != RampReset::kBipolar ||
-      simulation_is_noise_free(c) || !(c.crosstalk.amplitude_rad > 0.0)) {
+  if (o.block_s != 0.0 || !reads_by_ramp_regression(c, simulation_is_noise_free(c), false) ||
+      !(c.crosstalk.amplitude_rad > 0.0)) {
     return;
   }
   const double cap = 0.5 * d.tau_s / c.crosstalk.amplitude_rad;
@@ -435,8 +438,7 @@ DeadbandResult analyze_sweep(const GyroConfig& c, SweepRecord record, DeadbandMe
     const SweptModelParams start = starts.empty() ? SweptModelParams{} : starts.front().params;
     const bool noisy = start.scale != 0.0 &&
                        model.locked_spread_rad(r.diffusion_rad2_per_s, start.scale) >= SweptLoopModel::kMinSpreadRad;
-    if (noisy && !regression && c.crosstalk.model == CrosstalkModel::kSine &&
-        c.loop.ramp_reset == RampReset::kBipolar && !noise_free && !fit_ks_factor) {
+    if (noisy && !regression && reads_by_ramp_regression(c, noise_free, fit_ks_factor)) {
       r.warnings.push_back(long_block_warning(c, d, r.record.block_s));
     }
     const int passes = noisy ? 2 : 1;

@@ -114,12 +114,7 @@ std::vector<FitStart> fit_starts(const SweptLoopModel& model, const SweepRecord&
   const int medium = std::min(16, static_cast<int>(std::ceil(0.02 * half / block_sweep)));
   for (std::size_t c = 0; c < std::min<std::size_t>(2, coarse.size()); ++c) {
     Scored best = coarse[c];
-    if (best.start.initial_ramp_rad != starts.front().initial_ramp_rad ||
-        best.start.params.scale != starts.front().params.scale ||
-        best.start.params.bias_rad_per_s != starts.front().params.bias_rad_per_s ||
-        best.start.params.ks_factor != starts.front().params.ks_factor) {
-      starts.push_back(best.start);
-    }
+    if (best.start != starts.front()) starts.push_back(best.start);
     for (const auto& [count, step] : {std::pair{medium, block_sweep}, std::pair{8, block_sweep / 8.0}}) {
       const FitStart around = best.start;
       keep_best(model, rec, w, count, {-0.25, 0.0, 0.25}, [&](int i, double u) {

@@ -15,6 +15,7 @@ namespace foglab {
 struct FitStart {
   SweptModelParams params;
   double initial_ramp_rad = 0.0;  // within the window's span of its post-reset value
+  bool operator==(const FitStart&) const = default;
 };
 
 // The starts, each a grid's best (by the sum of squared residuals over the window), the first with the post-reset
@@ -38,7 +39,7 @@ std::vector<FitStart> fit_starts(const SweptLoopModel& model, const SweepRecord&
                                  bool fit_ks_factor = false);
 
 // fit_swept_model from each start (the window's initial ramp the start's), the fit with the least loss among the
-// non-degenerate ones (else the first). on_iteration counts the iterations of all the fits in turn.
+// non-degenerate ones (when all are degenerate, among them). on_iteration counts the iterations of all the fits in turn.
 SweptFit fit_from_starts(const SweptLoopModel& model, const SweepRecord& record, const std::vector<FitStart>& starts,
                          const FitWindow& window, double noise_rad_per_s, int max_iterations,
                          const std::function<void(int iterations)>& on_iteration, bool fit_ks_factor);

@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "foglab/analysis/long_run_covariance.hpp"
+
 namespace foglab {
 namespace {
 
@@ -100,19 +102,12 @@ RampRegression fit_ramp_regression(const SweepRecord& rec, double ks, double tau
   // Sandwich covariance with the Newey-West long-run covariance of the scores g_i = x_i res_i + N K_s var dx/dR_{i+1}.
   const double a = std::hypot(p[1], p[2]);
   const double t_lock = a > 0.0 ? tau / (a * ks) : rec.block_s;
-  const auto lag_max = static_cast<std::size_t>(
-      std::clamp(std::ceil(2.0 * t_lock / rec.block_s), 5.0, std::max(5.0, 0.5 * static_cast<double>(n))));
-  std::vector<Eigen::Vector3d> g(n);
+  Eigen::Matrix<double, Eigen::Dynamic, 3> g(static_cast<Eigen::Index>(n), 3);
   for (std::size_t i = 0; i < n; ++i) {
-    g[i] = rows[i].x * res[static_cast<Eigen::Index>(i)] + steps * ks * var_eps * rows[i].slope;
+    const auto k = static_cast<Eigen::Index>(i);
+    g.row(k) = (rows[i].x * res[k] + steps * ks * var_eps * rows[i].slope).transpose();
   }
-  Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) b += g[i] * g[i].transpose();
-  for (std::size_t l = 1; l <= lag_max && l < n; ++l) {
-    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-    for (std::size_t i = l; i < n; ++i) c += g[i - l] * g[i].transpose();
-    b += (1.0 - static_cast<double>(l) / static_cast<double>(lag_max + 1)) * (c + c.transpose());
-  }
+  const Eigen::Matrix3d b = long_run_covariance<3>(g, newey_west_lag(t_lock, rec.block_s, g.rows()));
   const Eigen::Matrix3d inv = lu.inverse();
   const Eigen::Matrix3d cov = inv * b * inv;
   if (!(a > 0.0) || !cov.allFinite()) return out;

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "foglab/analysis/levenberg_marquardt.hpp"
+#include "foglab/analysis/long_run_covariance.hpp"
 
 namespace foglab {
 
@@ -59,21 +60,14 @@ void fill_covariance(const SweptLoopModel& model, const SweepRecord& rec, const 
   // constant tau / (s max|e0'|), and with noise the exit from lock comes at a random time, which moves a whole run
   // of blocks. L spans twice that time constant (at least 5 blocks, at most half the window).
   Mat a = Mat::Zero();
-  Eigen::MatrixXd g(n, N);
+  Eigen::Matrix<double, Eigen::Dynamic, N> g(n, N);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double r = res[i];
     const bool inside = std::abs(r) <= c_huber;
     if (inside) a += j.row(i).transpose() * j.row(i);
     g.row(i) = (inside ? r : std::copysign(c_huber, r)) * j.row(i);
   }
-  const double t_lock = model.lock_time_constant_s(x[0]);
-  const auto lag_max = static_cast<Eigen::Index>(
-      std::clamp(std::ceil(2.0 * t_lock / rec.block_s), 5.0, std::max(5.0, 0.5 * static_cast<double>(n))));
-  Mat b = g.transpose() * g;
-  for (Eigen::Index l = 1; l <= lag_max && l < n; ++l) {
-    const Mat c = g.topRows(n - l).transpose() * g.bottomRows(n - l);
-    b += (1.0 - static_cast<double>(l) / static_cast<double>(lag_max + 1)) * (c + c.transpose());
-  }
+  const Mat b = long_run_covariance<N>(g, newey_west_lag(model.lock_time_constant_s(x[0]), rec.block_s, n));
   // An initial ramp held at the edge of its range is not a free parameter: leave it out of the covariance.
   const bool pinned = w.initial_ramp_span_rad <= 0.0 ||
                       std::abs(std::abs(x[kRamp] - w.initial_ramp_rad) - w.initial_ramp_span_rad) <

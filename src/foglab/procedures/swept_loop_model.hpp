@@ -31,6 +31,7 @@ struct SweptModelParams {
   // D / K_s^2). 1 for a gyro's own config; a log's stand-in (log_gyro.hpp) fits it, so that the band's span
   // s / (g K_s) and T = tau / s are fitted apart.
   double ks_factor = 1.0;
+  bool operator==(const SweptModelParams&) const = default;
 };
 
 // The part of a record a prediction covers: blocks [first, last), the ramp at initial_ramp_rad at the start.
